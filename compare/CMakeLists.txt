@@ -1,0 +1,61 @@
+# The comparison suite: every public member of the clone against the real OpenCASCADE, in one process.
+#
+# Each compare/<Class>_compare.cxx is compiled twice from the same text: once against OCCT's headers
+# (side "occt") and once against inc/ with the clone moved into namespace tkml (side "clone"). The clone's
+# sources are compiled a second time into that namespace too, so no symbol is defined twice and no inline
+# function of one library can silently replace the other's.
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+include(GoogleTest)
+
+set(TKML_CMP_NAMESPACE tkml)
+file(GLOB TKML_CMP_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_compare.cxx)
+
+# The clone, namespaced, for this suite only.
+add_library(tkml_cmp_clone_lib STATIC ${TKMATHLITE_SOURCES})
+target_include_directories(tkml_cmp_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(tkml_cmp_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE})
+target_compile_options(tkml_cmp_clone_lib PRIVATE ${TKMATHLITE_FP_FLAGS})
+
+# Side-neutral harness: registry, comparison of records, input draws.
+add_library(tkml_cmp_core OBJECT harness/Compare_Registry.cxx)
+target_include_directories(tkml_cmp_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(tkml_cmp_core PRIVATE ${TKMATHLITE_FP_FLAGS})
+
+# The cases, against OCCT.
+add_library(tkml_cmp_occt OBJECT ${TKML_CMP_CASES})
+target_include_directories(tkml_cmp_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
+target_compile_definitions(tkml_cmp_occt PRIVATE CMP_SIDE_OCCT)
+target_compile_options(tkml_cmp_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
+
+# The same cases, against the clone.
+add_library(tkml_cmp_clone OBJECT ${TKML_CMP_CASES})
+target_include_directories(tkml_cmp_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
+target_compile_definitions(tkml_cmp_clone PRIVATE CMP_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE})
+target_compile_options(tkml_cmp_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
+
+# The list of public members in scope, read from our headers: the coverage check needs one case per member.
+set(TKML_MEMBERS_FILE ${CMAKE_CURRENT_BINARY_DIR}/members.txt)
+add_custom_command(OUTPUT ${TKML_MEMBERS_FILE}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/members.py --all ${PROJECT_SOURCE_DIR}/inc > ${TKML_MEMBERS_FILE}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/members.py ${TKMATHLITE_HEADERS}
+  COMMENT "Listing the public members in scope")
+add_custom_target(tkml_cmp_members ALL DEPENDS ${TKML_MEMBERS_FILE})
+
+set(TKML_CMP_LIBS GTest::gtest TKMath TKernel tkml_cmp_clone_lib)
+
+add_executable(tkml_compare_tests harness/Compare_GTest.cxx
+  $<TARGET_OBJECTS:tkml_cmp_core> $<TARGET_OBJECTS:tkml_cmp_occt> $<TARGET_OBJECTS:tkml_cmp_clone>)
+target_include_directories(tkml_compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tkml_compare_tests PRIVATE TKML_MEMBERS_FILE="${TKML_MEMBERS_FILE}")
+target_link_libraries(tkml_compare_tests PRIVATE ${TKML_CMP_LIBS})
+add_dependencies(tkml_compare_tests tkml_cmp_members)
+gtest_discover_tests(tkml_compare_tests TEST_PREFIX "compare." DISCOVERY_TIMEOUT 120)
+
+add_executable(tkml_compare_report harness/Compare_Report.cxx
+  $<TARGET_OBJECTS:tkml_cmp_core> $<TARGET_OBJECTS:tkml_cmp_occt> $<TARGET_OBJECTS:tkml_cmp_clone>)
+target_include_directories(tkml_compare_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tkml_compare_report PRIVATE TKML_MEMBERS_FILE="${TKML_MEMBERS_FILE}")
+target_link_libraries(tkml_compare_report PRIVATE ${TKML_CMP_LIBS})
+add_dependencies(tkml_compare_report tkml_cmp_members)
+add_test(NAME compare.report COMMAND tkml_compare_report)

@@ -1,0 +1,97 @@
+// TKMath-lite comparison suite: the side switch and the case registration macros.
+//
+// A compare/<Class>_compare.cxx file is compiled once with CMP_SIDE_OCCT (OCCT's headers first on the
+// include path) and once with CMP_SIDE_CLONE (inc/ first, clone in namespace TKMATHLITE_NAMESPACE).
+// CMP_SIDE_BEGIN opens a namespace of that side, so the two compilations define no common symbol.
+#ifndef TKMathLite_Compare_Side_hxx
+#define TKMathLite_Compare_Side_hxx
+
+#include <cxxabi.h>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <typeinfo>
+
+#include <Standard_Failure.hxx>
+
+#include "harness/Compare_Input.hxx"
+#include "harness/Compare_Types.hxx"
+
+#if defined(CMP_SIDE_OCCT) == defined(CMP_SIDE_CLONE)
+  #error "compile a comparison file with exactly one of CMP_SIDE_OCCT and CMP_SIDE_CLONE"
+#endif
+
+#if defined(CMP_SIDE_OCCT)
+  #define CMP_SIDE_NS occt_side
+  #define CMP_SIDE_INDEX 0
+  #define CMP_SIDE_BEGIN namespace occt_side {
+#else
+  #if !defined(TKMATHLITE_NAMESPACE)
+    #error "the clone side needs TKMATHLITE_NAMESPACE"
+  #endif
+  #define CMP_SIDE_NS clone_side
+  #define CMP_SIDE_INDEX 1
+  #define CMP_SIDE_BEGIN namespace clone_side { using namespace ::TKMATHLITE_NAMESPACE;
+#endif
+#define CMP_SIDE_END }
+
+namespace CMP_SIDE_NS
+{
+#if defined(CMP_SIDE_CLONE)
+using namespace ::TKMATHLITE_NAMESPACE;
+#endif
+
+//! The class name of an exception without any namespace: both libraries' classes compare by name.
+inline std::string exceptionName(const std::type_info& theType)
+{
+  int aStatus = 0;
+  char* aPlain = abi::__cxa_demangle(theType.name(), nullptr, nullptr, &aStatus);
+  std::string aName = (aStatus == 0 && aPlain != nullptr) ? aPlain : theType.name();
+  std::free(aPlain);
+  const std::string::size_type aColon = aName.rfind("::");
+  return aColon == std::string::npos ? aName : aName.substr(aColon + 2);
+}
+
+//! Runs one call of a case on this side; an escaping exception becomes the outcome.
+inline void runOnThisSide(cmp::CaseBody theBody, cmp::In& theIn, cmp::Out& theOut)
+{
+  try
+  {
+    theBody(theIn, theOut);
+    theOut.outcome = "none";
+  }
+  catch (const Standard_Failure& theFailure)
+  {
+    theOut.outcome = exceptionName(typeid(theFailure));
+  }
+  catch (const std::exception& theError)
+  {
+    theOut.outcome = "std:" + exceptionName(typeid(theError));
+  }
+  catch (...)
+  {
+    theOut.outcome = "unknown exception";
+  }
+}
+} // namespace CMP_SIDE_NS
+
+#define CMP_CAT_(a, b) a##b
+#define CMP_CAT(a, b) CMP_CAT_(a, b)
+
+//! A comparison case with a tolerance; only for a case whose comment says why bits cannot match.
+#define CMP_CASE_TOL(theClass, theMember, theFamily, theCases, theMaxUlp)                                  \
+  static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in, ::cmp::Out & out);                              \
+  static const ::cmp::Registrar CMP_CAT(cmpRegistrar_, __LINE__)(                                         \
+      CMP_SIDE_INDEX, #theClass, theMember, #theFamily, theCases, theMaxUlp, &CMP_CAT(cmpCase_, __LINE__), \
+      &::CMP_SIDE_NS::runOnThisSide, __FILE__, __LINE__);                                                 \
+  static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in, ::cmp::Out & out)
+
+//! A comparison case of theCases calls, bit for bit.
+#define CMP_CASE_N(theClass, theMember, theFamily, theCases) \
+  CMP_CASE_TOL(theClass, theMember, theFamily, theCases, 0)
+
+//! A comparison case of cmp::kDefaultCases calls, bit for bit.
+#define CMP_CASE(theClass, theMember, theFamily) \
+  CMP_CASE_TOL(theClass, theMember, theFamily, ::cmp::kDefaultCases, 0)
+
+#endif

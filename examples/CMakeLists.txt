@@ -1,0 +1,8 @@
+# Usage examples: OCCT user code that builds unchanged against TKMath-lite.
+file(GLOB TKMATHLITE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
+foreach(aSource ${TKMATHLITE_EXAMPLES})
+  get_filename_component(aName ${aSource} NAME_WE)
+  add_executable(example_${aName} ${aSource})
+  target_link_libraries(example_${aName} PRIVATE TKMathLite::TKMathLite)
+  add_test(NAME example.${aName} COMMAND example_${aName})
+endforeach()

@@ -1,0 +1,69 @@
+// TKMath-lite: compiler and export macros of the Standard layer.
+#ifndef TKMathLite_Standard_Macro_hxx
+#define TKMathLite_Standard_Macro_hxx
+
+//! The shipped library keeps every name global, as OCCT does. The comparison suite compiles the
+//! same sources a second time with TKMATHLITE_NAMESPACE set, so that its copy of the clone lives in
+//! a namespace of its own and no symbol collides with the real OCCT linked into the same process.
+#if defined(TKMATHLITE_NAMESPACE)
+  #define TKMATHLITE_NS_BEGIN namespace TKMATHLITE_NAMESPACE {
+  #define TKMATHLITE_NS_END }
+#else
+  #define TKMATHLITE_NS_BEGIN
+  #define TKMATHLITE_NS_END
+#endif
+
+// A static library needs no export decoration; the macros stay so that user code naming them compiles.
+#define Standard_EXPORT
+#define Standard_EXPORTEXTERN extern
+#define Standard_EXPORTEXTERNC extern "C"
+#define Standard_IMPORT extern
+#define Standard_IMPORTC extern "C"
+
+#define Standard_OVERRIDE override
+#define Standard_DELETE = delete
+#define Standard_NOEXCEPT noexcept
+#define Standard_HIDDEN
+
+#if defined(__has_cpp_attribute)
+  #if __has_cpp_attribute(fallthrough) && __cplusplus >= 201703L
+    #define Standard_FALLTHROUGH [[fallthrough]];
+  #endif
+#endif
+#if !defined(Standard_FALLTHROUGH)
+  #if defined(__GNUC__) && __GNUC__ >= 7
+    #define Standard_FALLTHROUGH __attribute__((fallthrough));
+  #else
+    #define Standard_FALLTHROUGH
+  #endif
+#endif
+
+#if __cplusplus >= 201703L
+  #define Standard_NODISCARD [[nodiscard]]
+#elif defined(__GNUC__)
+  #define Standard_NODISCARD __attribute__((warn_unused_result))
+#else
+  #define Standard_NODISCARD
+#endif
+
+#if defined(__GNUC__)
+  #define Standard_UNUSED __attribute__((unused))
+  #define Standard_NOINLINE __attribute__((noinline))
+  #define Standard_DEPRECATED(theMsg) __attribute__((deprecated(theMsg)))
+  #define Standard_DISABLE_DEPRECATION_WARNINGS \
+    _Pragma("GCC diagnostic ignored \"-Wdeprecated-declarations\"")
+  #define Standard_ENABLE_DEPRECATION_WARNINGS \
+    _Pragma("GCC diagnostic warning \"-Wdeprecated-declarations\"")
+#else
+  #define Standard_UNUSED
+  #define Standard_NOINLINE
+  #define Standard_DEPRECATED(theMsg)
+  #define Standard_DISABLE_DEPRECATION_WARNINGS
+  #define Standard_ENABLE_DEPRECATION_WARNINGS
+#endif
+
+#define Standard_THREADLOCAL thread_local
+#define Standard_HASATOMIC
+#define Standard_ATOMIC(theType) std::atomic<theType>
+
+#endif

@@ -1,0 +1,118 @@
+// TKMath-lite: Standard_Failure.
+
+#include "Standard_Failure.hxx"
+
+#include <cxxabi.h>
+#include <cstdlib>
+#include <cstring>
+#include <typeinfo>
+
+TKMATHLITE_NS_BEGIN
+
+namespace
+{
+//! The unqualified class name of a failure's dynamic type (no namespace, as OCCT prints it).
+std::string className(const Standard_Failure& theFailure)
+{
+  const char* aMangled = typeid(theFailure).name();
+  int aStatus = 0;
+  char* aPlain = abi::__cxa_demangle(aMangled, nullptr, nullptr, &aStatus);
+  std::string aName = (aStatus == 0 && aPlain != nullptr) ? aPlain : aMangled;
+  std::free(aPlain);
+  const std::string::size_type aColon = aName.rfind("::");
+  return aColon == std::string::npos ? aName : aName.substr(aColon + 2);
+}
+
+std::string textOrEmpty(const char* theText)
+{
+  return theText != nullptr ? std::string(theText) : std::string();
+}
+} // namespace
+
+Standard_Failure::Standard_Failure() {}
+
+Standard_Failure::Standard_Failure(const Standard_Failure& theOther)
+    : Standard_Transient(theOther),
+      myMessage(theOther.myMessage),
+      myStackTrace(theOther.myStackTrace)
+{
+}
+
+Standard_Failure::Standard_Failure(const Standard_CString theDesc)
+    : myMessage(textOrEmpty(theDesc))
+{
+}
+
+Standard_Failure::Standard_Failure(const Standard_CString theDesc, const Standard_CString theStackTrace)
+    : myMessage(textOrEmpty(theDesc)),
+      myStackTrace(textOrEmpty(theStackTrace))
+{
+}
+
+Standard_Failure& Standard_Failure::operator=(const Standard_Failure& theOther)
+{
+  myMessage = theOther.myMessage;
+  myStackTrace = theOther.myStackTrace;
+  return *this;
+}
+
+Standard_Failure::~Standard_Failure() {}
+
+void Standard_Failure::Print(Standard_OStream& theStream) const
+{
+  theStream << static_cast<const void*>(this) << " : " << className(*this);
+  if (!myMessage.empty())
+  {
+    theStream << ": " << myMessage;
+  }
+}
+
+Standard_CString Standard_Failure::GetMessageString() const { return myMessage.c_str(); }
+
+void Standard_Failure::SetMessageString(const Standard_CString theMessage)
+{
+  myMessage = textOrEmpty(theMessage);
+}
+
+Standard_CString Standard_Failure::GetStackString() const { return myStackTrace.c_str(); }
+
+void Standard_Failure::SetStackString(const Standard_CString theStack)
+{
+  myStackTrace = textOrEmpty(theStack);
+}
+
+void Standard_Failure::Reraise() { Throw(); }
+
+void Standard_Failure::Reraise(const Standard_CString theMessage)
+{
+  SetMessageString(theMessage);
+  Reraise();
+}
+
+void Standard_Failure::Reraise(const Standard_SStream& theReason)
+{
+  SetMessageString(theReason.str().c_str());
+  Reraise();
+}
+
+void Standard_Failure::Raise(const Standard_CString theMessage)
+{
+  Standard_Failure anError;
+  anError.Reraise(theMessage);
+}
+
+void Standard_Failure::Raise(const Standard_SStream& theReason)
+{
+  Standard_Failure anError;
+  anError.Reraise(theReason);
+}
+
+Standard_Integer Standard_Failure::DefaultStackTraceLength() { return 0; }
+
+void Standard_Failure::SetDefaultStackTraceLength(Standard_Integer) {}
+
+void Standard_Failure::Jump() { Reraise(); }
+
+void Standard_Failure::Throw() const { throw *this; }
+
+TKMATHLITE_NS_END
