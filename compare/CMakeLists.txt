@@ -59,3 +59,18 @@ target_compile_definitions(tkml_compare_report PRIVATE TKML_MEMBERS_FILE="${TKML
 target_link_libraries(tkml_compare_report PRIVATE ${TKML_CMP_LIBS})
 add_dependencies(tkml_compare_report tkml_cmp_members)
 add_test(NAME compare.report COMMAND tkml_compare_report)
+
+# The usage examples, built a second time against the real OCCT: same source, same output.
+file(GLOB TKML_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cxx)
+foreach(aSource ${TKML_EXAMPLES})
+  get_filename_component(aName ${aSource} NAME_WE)
+  add_executable(example_${aName}_occt ${aSource})
+  target_include_directories(example_${aName}_occt PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_compile_options(example_${aName}_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
+  target_link_libraries(example_${aName}_occt PRIVATE TKMath TKernel)
+  if(TARGET example_${aName})
+    add_test(NAME compare.example_${aName}_same_output
+      COMMAND ${CMAKE_COMMAND} -DFIRST=$<TARGET_FILE:example_${aName}_occt> -DSECOND=$<TARGET_FILE:example_${aName}>
+              -P ${PROJECT_SOURCE_DIR}/cmake/CompareOutputs.cmake)
+  endif()
+endforeach()

@@ -6,3 +6,10 @@ foreach(aSource ${TKMATHLITE_EXAMPLES})
   target_link_libraries(example_${aName} PRIVATE TKMathLite::TKMathLite)
   add_test(NAME example.${aName} COMMAND example_${aName})
 endforeach()
+
+# Linked against libTKMathLite.a alone: the C++ runtime, libm and libc are all it may need.
+foreach(aSource ${TKMATHLITE_EXAMPLES})
+  get_filename_component(aName ${aSource} NAME_WE)
+  add_test(NAME example.${aName}_needs_only_libstdcxx_and_libm
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:example_${aName}> -P ${PROJECT_SOURCE_DIR}/cmake/CheckNeeded.cmake)
+endforeach()

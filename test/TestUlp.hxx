@@ -1,0 +1,73 @@
+// TKMath-lite unit tests: bit-exact double assertions with readable failure messages.
+#ifndef TKMathLite_TestUlp_hxx
+#define TKMathLite_TestUlp_hxx
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace tkml_test
+{
+//! "0x1.921fb54442d18p+0" style.
+inline std::string hex(double theValue)
+{
+  char aBuffer[64];
+  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
+  return aBuffer;
+}
+
+//! Units in the last place between two doubles (-0 and +0 are one apart); 0 for two NaNs.
+inline std::uint64_t ulps(double theA, double theB)
+{
+  if (std::isnan(theA) || std::isnan(theB))
+  {
+    return (std::isnan(theA) && std::isnan(theB)) ? 0 : UINT64_MAX;
+  }
+  const auto anOrdered = [](double theValue) {
+    std::uint64_t aBits = 0;
+    std::memcpy(&aBits, &theValue, sizeof(aBits));
+    return (aBits >> 63) != 0 ? -static_cast<std::int64_t>(aBits & 0x7fffffffffffffffULL) - 1
+                              : static_cast<std::int64_t>(aBits);
+  };
+  const std::int64_t aA = anOrdered(theA), aB = anOrdered(theB);
+  return aA > aB ? static_cast<std::uint64_t>(aA - aB) : static_cast<std::uint64_t>(aB - aA);
+}
+
+//! Success when the two doubles are the same bits (any NaN matches any NaN).
+inline testing::AssertionResult sameBits(double theExpected, double theActual)
+{
+  const std::uint64_t aDistance = ulps(theExpected, theActual);
+  if (aDistance == 0 && std::signbit(theExpected) == std::signbit(theActual))
+  {
+    return testing::AssertionSuccess();
+  }
+  if (std::isnan(theExpected) && std::isnan(theActual))
+  {
+    return testing::AssertionSuccess();
+  }
+  return testing::AssertionFailure() << "expected " << hex(theExpected) << ", got " << hex(theActual) << ", "
+                                     << (aDistance == UINT64_MAX ? std::string("NaN vs number")
+                                                                 : std::to_string(aDistance) + " ulp");
+}
+
+//! Success when the two doubles are at most theMaxUlps apart.
+inline testing::AssertionResult withinUlps(double theExpected, double theActual, std::uint64_t theMaxUlps)
+{
+  const std::uint64_t aDistance = ulps(theExpected, theActual);
+  if (aDistance <= theMaxUlps)
+  {
+    return testing::AssertionSuccess();
+  }
+  return testing::AssertionFailure() << "expected " << hex(theExpected) << ", got " << hex(theActual) << ", "
+                                     << aDistance << " ulp (allowed " << theMaxUlps << ")";
+}
+} // namespace tkml_test
+
+//! Bit-exact equality of two doubles, with hex values and the ULP distance on failure.
+#define EXPECT_SAME_BITS(theExpected, theActual) EXPECT_TRUE(::tkml_test::sameBits((theExpected), (theActual)))
+
+#endif
