@@ -1,0 +1,162 @@
+// TKMath-lite: the out-of-line members of gp_Dir (angles, mirrors, transformation, JSON record).
+#include "gp_Dir.hxx"
+
+#include "gp.hxx"
+#include "gp_Ax1.hxx"
+#include "gp_Ax2.hxx"
+#include "gp_Trsf.hxx"
+#include "gp_Vec.hxx"
+#include "gp_XYZ.hxx"
+#include "TKMathLite_Json.hxx"
+
+TKMATHLITE_NS_BEGIN
+
+namespace
+{
+
+//! Beyond this cosine (about cos(pi/4), written to 14 decimals as the reference has it) acos loses
+//! accuracy, so the angle is taken from the sine (length of the cross product) instead.
+const Standard_Real kAcosLimit = 0.70710678118655;
+
+//! True when acos(theCos) is accurate enough to be the angle (the cosine is away from +-1).
+bool isAcosAccurate(const Standard_Real theCos)
+{
+  return -kAcosLimit < theCos && theCos < kAcosLimit;
+}
+
+//! The angle in [0, pi] whose sine is theSin, on the side of pi/2 given by the sign of theCos;
+//! a NaN cosine counts as non-negative.
+Standard_Real angleFromSine(const Standard_Real theCos, const Standard_Real theSin)
+{
+  if (theCos < 0.0)
+  {
+    return M_PI - asin(theSin);
+  }
+  return asin(theSin);
+}
+
+//! Replaces theXYZ by its reflection through the line along (theA, theB, theC), taken as unit:
+//! the symmetric matrix 2 n n^T - I applied with every product rounded alone.
+void reflectThroughLine(gp_XYZ& theXYZ, const Standard_Real theA, const Standard_Real theB, const Standard_Real theC)
+{
+  const Standard_Real anAB = 2.0 * theA * theB;
+  const Standard_Real anAC = 2.0 * theA * theC;
+  const Standard_Real aBC = 2.0 * theB * theC;
+  const Standard_Real aDiagA = 2.0 * theA * theA - 1.0;
+  const Standard_Real aDiagB = 2.0 * theB * theB - 1.0;
+  const Standard_Real aDiagC = 2.0 * theC * theC - 1.0;
+  const Standard_Real aX = theXYZ.X();
+  const Standard_Real aY = theXYZ.Y();
+  const Standard_Real aZ = theXYZ.Z();
+  theXYZ.SetX(aDiagA * aX + anAB * aY + anAC * aZ);
+  theXYZ.SetY(anAB * aX + aDiagB * aY + aBC * aZ);
+  theXYZ.SetZ(anAC * aX + aBC * aY + aDiagC * aZ);
+}
+
+} // namespace
+
+Standard_Real gp_Dir::Angle(const gp_Dir& theOther) const
+{
+  const Standard_Real aCos = myXYZ.Dot(theOther.myXYZ);
+  if (isAcosAccurate(aCos))
+  {
+    return acos(aCos);
+  }
+  return angleFromSine(aCos, myXYZ.Crossed(theOther.myXYZ).Modulus());
+}
+
+Standard_Real gp_Dir::AngleWithRef(const gp_Dir& theOther, const gp_Dir& theVRef) const
+{
+  const gp_XYZ aCross = myXYZ.Crossed(theOther.myXYZ);
+  const Standard_Real aCos = myXYZ.Dot(theOther.myXYZ);
+  const Standard_Real anAngle = isAcosAccurate(aCos) ? acos(aCos) : angleFromSine(aCos, aCross.Modulus());
+  // The sign says on which side of the reference the rotation from this to theOther goes.
+  if (aCross.Dot(theVRef.myXYZ) >= 0.0)
+  {
+    return anAngle;
+  }
+  return -anAngle;
+}
+
+void gp_Dir::Mirror(const gp_Dir& theV)
+{
+  reflectThroughLine(myXYZ, theV.myXYZ.X(), theV.myXYZ.Y(), theV.myXYZ.Z());
+}
+
+gp_Dir gp_Dir::Mirrored(const gp_Dir& theV) const
+{
+  gp_Dir aResult = *this;
+  aResult.Mirror(theV);
+  return aResult;
+}
+
+void gp_Dir::Mirror(const gp_Ax1& theA1)
+{
+  // Reproduces OCCT 7.6.3: the axis' Y coordinate is used where its Z coordinate belongs.
+  const gp_XYZ& anAxis = theA1.Direction().XYZ();
+  reflectThroughLine(myXYZ, anAxis.X(), anAxis.Y(), anAxis.Y());
+}
+
+gp_Dir gp_Dir::Mirrored(const gp_Ax1& theA1) const
+{
+  gp_Dir aResult = *this;
+  aResult.Mirror(theA1);
+  return aResult;
+}
+
+void gp_Dir::Mirror(const gp_Ax2& theA2)
+{
+  // The plane mirror is the line mirror through the normal, then a half turn.
+  Mirror(theA2.Direction());
+  Reverse();
+}
+
+gp_Dir gp_Dir::Mirrored(const gp_Ax2& theA2) const
+{
+  gp_Dir aResult = *this;
+  aResult.Mirror(theA2);
+  return aResult;
+}
+
+void gp_Dir::Transform(const gp_Trsf& theT)
+{
+  switch (theT.Form())
+  {
+    case gp_Identity:
+    case gp_Translation:
+      break;
+    case gp_PntMirror:
+      myXYZ.Reverse();
+      break;
+    case gp_Scale:
+      if (theT.ScaleFactor() < 0.0)
+      {
+        myXYZ.Reverse();
+      }
+      break;
+    default:
+    {
+      myXYZ.Multiply(theT.HVectorialPart());
+      // No check: a degenerate matrix gives NaN coordinates, as in the reference.
+      const Standard_Real aLength = myXYZ.Modulus();
+      myXYZ.Divide(aLength);
+      if (theT.ScaleFactor() < 0.0)
+      {
+        myXYZ.Reverse();
+      }
+      break;
+    }
+  }
+}
+
+void gp_Dir::DumpJson(Standard_OStream& theOStream, Standard_Integer) const
+{
+  TKMathLite_Json::DumpRealValues(theOStream, "gp_Dir", myXYZ.GetData(), 3);
+}
+
+Standard_Boolean gp_Dir::InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos)
+{
+  return TKMathLite_Json::InitVector(theSStream, "gp_Dir", theStreamPos, 3, myXYZ.ChangeData());
+}
+
+TKMATHLITE_NS_END
