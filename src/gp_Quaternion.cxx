@@ -1,0 +1,399 @@
+// TKMath-lite: gp_Quaternion, the members compiled into the library.
+
+#include "gp_Quaternion.hxx"
+
+#include <float.h>
+
+TKMATHLITE_NS_BEGIN
+
+namespace
+{
+
+//! Below this cos(beta) (in GetEulerAngles) the first and third rotation axes are taken as
+//! coincident (gimbal lock): one angle is then undetermined and set to zero.
+const double kGimbalEps = 16.0 * DBL_EPSILON;
+
+//! How one Euler convention maps onto the generic three-rotation scheme: the first axis (1..3),
+//! whether the axis cycle is odd (i, k, j instead of i, j, k), whether the first axis comes back
+//! as the third, and whether the rotations are about the fixed frame. aJ and aK are the other two
+//! axes, derived from aI and the parity.
+struct EulerScheme
+{
+  int  aI;
+  int  aJ;
+  int  aK;
+  bool isOdd;
+  bool isTwoAxes;
+  bool isExtrinsic;
+
+  EulerScheme(const int theFirst, const bool theOdd, const bool theTwoAxes, const bool theExtrinsic)
+  : aI(theFirst),
+    aJ(1 + (theFirst + (theOdd ? 1 : 0)) % 3),
+    aK(1 + (theFirst + (theOdd ? 0 : 1)) % 3),
+    isOdd(theOdd),
+    isTwoAxes(theTwoAxes),
+    isExtrinsic(theExtrinsic)
+  {
+  }
+};
+
+//! The scheme of theOrder; anything outside the enumeration is read as gp_EulerAngles.
+EulerScheme schemeOf(const gp_EulerSequence theOrder)
+{
+  switch (theOrder)
+  {
+    case gp_Extrinsic_XYZ: return EulerScheme(1, false, false, true);
+    case gp_Extrinsic_XZY: return EulerScheme(1, true, false, true);
+    case gp_Extrinsic_YZX: return EulerScheme(2, false, false, true);
+    case gp_Extrinsic_YXZ: return EulerScheme(2, true, false, true);
+    case gp_Extrinsic_ZXY: return EulerScheme(3, false, false, true);
+    case gp_Extrinsic_ZYX: return EulerScheme(3, true, false, true);
+
+    case gp_Intrinsic_XYZ: return EulerScheme(3, true, false, false);
+    case gp_Intrinsic_XZY: return EulerScheme(2, false, false, false);
+    case gp_Intrinsic_YZX: return EulerScheme(1, true, false, false);
+    case gp_Intrinsic_YXZ: return EulerScheme(3, false, false, false);
+    case gp_Intrinsic_ZXY: return EulerScheme(2, true, false, false);
+    case gp_YawPitchRoll:
+    case gp_Intrinsic_ZYX: return EulerScheme(1, false, false, false);
+
+    case gp_Extrinsic_XYX: return EulerScheme(1, false, true, true);
+    case gp_Extrinsic_XZX: return EulerScheme(1, true, true, true);
+    case gp_Extrinsic_YZY: return EulerScheme(2, false, true, true);
+    case gp_Extrinsic_YXY: return EulerScheme(2, true, true, true);
+    case gp_Extrinsic_ZXZ: return EulerScheme(3, false, true, true);
+    case gp_Extrinsic_ZYZ: return EulerScheme(3, true, true, true);
+
+    case gp_Intrinsic_XYX: return EulerScheme(1, false, true, false);
+    case gp_Intrinsic_XZX: return EulerScheme(1, true, true, false);
+    case gp_Intrinsic_YZY: return EulerScheme(2, false, true, false);
+    case gp_Intrinsic_YXY: return EulerScheme(2, true, true, false);
+    case gp_Intrinsic_ZYZ: return EulerScheme(3, true, true, false);
+
+    case gp_EulerAngles:
+    case gp_Intrinsic_ZXZ:
+    default: return EulerScheme(3, false, true, false);
+  }
+}
+
+//! The signed angle of a rotation whose vector part has length theSinPart and scalar part theW:
+//! twice the half angle, taken on the side of w >= 0 so that the result lies in [-pi, pi].
+Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Real theW)
+{
+  if (theW < 0.0)
+  {
+    return 2.0 * ATan2(-theSinPart, -theW);
+  }
+  return 2.0 * ATan2(theSinPart, theW);
+}
+
+} // namespace
+
+Standard_Boolean gp_Quaternion::IsEqual(const gp_Quaternion& theOther) const
+{
+  if (this == &theOther)
+  {
+    return Standard_True;
+  }
+  const Standard_Real aTol = gp::Resolution();
+  return Abs(myX - theOther.myX) <= aTol && Abs(myY - theOther.myY) <= aTol
+      && Abs(myZ - theOther.myZ) <= aTol && Abs(myW - theOther.myW) <= aTol;
+}
+
+void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo)
+{
+  // Half-way quaternion trick: (from x to, from . to) is the double rotation scaled by |from||to|;
+  // adding 1 to w after normalizing halves the angle.
+  const gp_Vec aCross = theVecFrom.Crossed(theVecTo);
+  Set(aCross.X(), aCross.Y(), aCross.Z(), theVecFrom.Dot(theVecTo));
+  Normalize();
+  myW += 1.0;
+  if (myW <= gp::Resolution())
+  {
+    // Opposite vectors: any axis orthogonal to theVecFrom will do; pick the better conditioned one.
+    const Standard_Real aFx = theVecFrom.X();
+    const Standard_Real aFy = theVecFrom.Y();
+    const Standard_Real aFz = theVecFrom.Z();
+    if (aFz * aFz > aFx * aFx)
+    {
+      Set(0.0, aFz, -aFy, myW);
+    }
+    else
+    {
+      Set(aFy, -aFx, 0.0, myW);
+    }
+  }
+  Normalize();
+}
+
+void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
+                                const gp_Vec& theHelpCrossVec)
+{
+  const gp_Vec aCross = theVecFrom.Crossed(theVecTo);
+  Set(aCross.X(), aCross.Y(), aCross.Z(), theVecFrom.Dot(theVecTo));
+  Normalize();
+  myW += 1.0;
+  if (myW <= gp::Resolution())
+  {
+    // Opposite vectors: the caller's helper fixes the plane of the half turn.
+    const gp_Vec anAxis = theVecFrom.Crossed(theHelpCrossVec);
+    Set(anAxis.X(), anAxis.Y(), anAxis.Z(), myW);
+  }
+  Normalize();
+}
+
+void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real theAngle)
+{
+  const gp_Vec aUnit = theAxis.Normalized();
+  const Standard_Real aHalf = 0.5 * theAngle;
+  const Standard_Real aSinHalf = Sin(aHalf);
+  Set(aUnit.X() * aSinHalf, aUnit.Y() * aSinHalf, aUnit.Z() * aSinHalf, Cos(aHalf));
+}
+
+void gp_Quaternion::GetVectorAndAngle(gp_Vec& theAxis, Standard_Real& theAngle) const
+{
+  const Standard_Real aVecLen = Sqrt(myX * myX + myY * myY + myZ * myZ);
+  if (aVecLen > gp::Resolution())
+  {
+    const Standard_Real anInvLen = 1.0 / aVecLen;
+    theAxis.SetCoord(myX * anInvLen, myY * anInvLen, myZ * anInvLen);
+    theAngle = angleFromHalves(aVecLen, myW);
+  }
+  else
+  {
+    theAxis.SetCoord(0.0, 0.0, 1.0);
+    theAngle = 0.0;
+  }
+}
+
+void gp_Quaternion::SetMatrix(const gp_Mat& theMat)
+{
+  const Standard_Real aM11 = theMat.Value(1, 1);
+  const Standard_Real aM12 = theMat.Value(1, 2);
+  const Standard_Real aM13 = theMat.Value(1, 3);
+  const Standard_Real aM21 = theMat.Value(2, 1);
+  const Standard_Real aM22 = theMat.Value(2, 2);
+  const Standard_Real aM23 = theMat.Value(2, 3);
+  const Standard_Real aM31 = theMat.Value(3, 1);
+  const Standard_Real aM32 = theMat.Value(3, 2);
+  const Standard_Real aM33 = theMat.Value(3, 3);
+
+  // Each branch first gets four times the square of the largest component, then the others from
+  // it, so the division is by the best conditioned value.
+  const Standard_Real aTrace = aM11 + aM22 + aM33;
+  Standard_Real aFactor = 0.0;
+  if (aTrace > 0.0)
+  {
+    Set(aM32 - aM23, aM13 - aM31, aM21 - aM12, aTrace + 1.0);
+    aFactor = 0.5 / Sqrt(myW);
+  }
+  else if (aM11 > aM22 && aM11 > aM33)
+  {
+    Set(1.0 + aM11 - aM22 - aM33, aM12 + aM21, aM13 + aM31, aM32 - aM23);
+    aFactor = 0.5 / Sqrt(myX);
+  }
+  else if (aM22 > aM33)
+  {
+    Set(aM12 + aM21, 1.0 + aM22 - aM11 - aM33, aM23 + aM32, aM13 - aM31);
+    aFactor = 0.5 / Sqrt(myY);
+  }
+  else
+  {
+    Set(aM13 + aM31, aM23 + aM32, 1.0 + aM33 - aM11 - aM22, aM21 - aM12);
+    aFactor = 0.5 / Sqrt(myZ);
+  }
+  Scale(aFactor);
+}
+
+gp_Mat gp_Quaternion::GetMatrix() const
+{
+  // Dividing by the square norm makes the result a rotation for any non-zero quaternion.
+  const Standard_Real aTwoOverSq = 2.0 / SquareNorm();
+  const Standard_Real aX2 = myX * aTwoOverSq;
+  const Standard_Real aY2 = myY * aTwoOverSq;
+  const Standard_Real aZ2 = myZ * aTwoOverSq;
+
+  const Standard_Real aXX = myX * aX2;
+  const Standard_Real aXY = myX * aY2;
+  const Standard_Real aXZ = myX * aZ2;
+  const Standard_Real aYY = myY * aY2;
+  const Standard_Real aYZ = myY * aZ2;
+  const Standard_Real aZZ = myZ * aZ2;
+  const Standard_Real aWX = myW * aX2;
+  const Standard_Real aWY = myW * aY2;
+  const Standard_Real aWZ = myW * aZ2;
+
+  return gp_Mat(1.0 - (aYY + aZZ), aXY - aWZ, aXZ + aWY,
+                aXY + aWZ, 1.0 - (aXX + aZZ), aYZ - aWX,
+                aXZ - aWY, aYZ + aWX, 1.0 - (aXX + aYY));
+}
+
+void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standard_Real theAlpha,
+                                   const Standard_Real theBeta, const Standard_Real theGamma)
+{
+  const EulerScheme aScheme = schemeOf(theOrder);
+
+  // Intrinsic rotations are the extrinsic ones in reverse order; an odd cycle flips the middle angle.
+  Standard_Real aFirst = theAlpha;
+  Standard_Real aMiddle = theBeta;
+  Standard_Real aLast = theGamma;
+  if (!aScheme.isExtrinsic)
+  {
+    const Standard_Real aKeep = aFirst;
+    aFirst = aLast;
+    aLast = aKeep;
+  }
+  if (aScheme.isOdd)
+  {
+    aMiddle = -aMiddle;
+  }
+
+  const Standard_Real aHalfI = 0.5 * aFirst;
+  const Standard_Real aHalfJ = 0.5 * aMiddle;
+  const Standard_Real aHalfH = 0.5 * aLast;
+  const Standard_Real aCosI = Cos(aHalfI);
+  const Standard_Real aCosJ = Cos(aHalfJ);
+  const Standard_Real aCosH = Cos(aHalfH);
+  const Standard_Real aSinI = Sin(aHalfI);
+  const Standard_Real aSinJ = Sin(aHalfJ);
+  const Standard_Real aSinH = Sin(aHalfH);
+
+  const Standard_Real aCC = aCosI * aCosH;
+  const Standard_Real aCS = aCosI * aSinH;
+  const Standard_Real aSC = aSinI * aCosH;
+  const Standard_Real aSS = aSinI * aSinH;
+
+  // Slot 0 is w, slots 1..3 are x, y, z, so the axis numbers index the array directly.
+  Standard_Real aComp[4];
+  if (aScheme.isTwoAxes)
+  {
+    aComp[aScheme.aI] = aCosJ * (aCS + aSC);
+    aComp[aScheme.aJ] = aSinJ * (aCC + aSS);
+    aComp[aScheme.aK] = aSinJ * (aCS - aSC);
+    aComp[0] = aCosJ * (aCC - aSS);
+  }
+  else
+  {
+    aComp[aScheme.aI] = aCosJ * aSC - aSinJ * aCS;
+    aComp[aScheme.aJ] = aCosJ * aSS + aSinJ * aCC;
+    aComp[aScheme.aK] = aCosJ * aCS - aSinJ * aSC;
+    aComp[0] = aCosJ * aCC + aSinJ * aSS;
+  }
+  if (aScheme.isOdd)
+  {
+    aComp[aScheme.aJ] = -aComp[aScheme.aJ];
+  }
+  Set(aComp[1], aComp[2], aComp[3], aComp[0]);
+}
+
+void gp_Quaternion::GetEulerAngles(const gp_EulerSequence theOrder, Standard_Real& theAlpha,
+                                   Standard_Real& theBeta, Standard_Real& theGamma) const
+{
+  const gp_Mat aMat = GetMatrix();
+  const EulerScheme aScheme = schemeOf(theOrder);
+  const int anI = aScheme.aI;
+  const int aJ = aScheme.aJ;
+  const int aK = aScheme.aK;
+
+  // The outputs are written in this order, so a throw from ATan2 leaves the earlier ones set.
+  if (aScheme.isTwoAxes)
+  {
+    const Standard_Real aSinBeta = std::sqrt(aMat(anI, aJ) * aMat(anI, aJ) + aMat(anI, aK) * aMat(anI, aK));
+    if (aSinBeta > kGimbalEps)
+    {
+      theAlpha = ATan2(aMat(anI, aJ), aMat(anI, aK));
+      theGamma = ATan2(aMat(aJ, anI), -aMat(aK, anI));
+    }
+    else
+    {
+      theAlpha = ATan2(-aMat(aJ, aK), aMat(aJ, aJ));
+      theGamma = 0.0;
+    }
+    theBeta = ATan2(aSinBeta, aMat(anI, anI));
+  }
+  else
+  {
+    const Standard_Real aCosBeta = std::sqrt(aMat(anI, anI) * aMat(anI, anI) + aMat(aJ, anI) * aMat(aJ, anI));
+    if (aCosBeta > kGimbalEps)
+    {
+      theAlpha = ATan2(aMat(aK, aJ), aMat(aK, aK));
+      theGamma = ATan2(aMat(aJ, anI), aMat(anI, anI));
+    }
+    else
+    {
+      theAlpha = ATan2(-aMat(aJ, aK), aMat(aJ, aJ));
+      theGamma = 0.0;
+    }
+    theBeta = ATan2(-aMat(aK, anI), aCosBeta);
+  }
+
+  if (aScheme.isOdd)
+  {
+    theAlpha = -theAlpha;
+    theBeta = -theBeta;
+    theGamma = -theGamma;
+  }
+  if (!aScheme.isExtrinsic)
+  {
+    const Standard_Real aKeep = theAlpha;
+    theAlpha = theGamma;
+    theGamma = aKeep;
+  }
+}
+
+void gp_Quaternion::StabilizeLength()
+{
+  const Standard_Real aSum = Abs(myX) + Abs(myY) + Abs(myZ) + Abs(myW);
+  if (aSum > 0.0)
+  {
+    myX /= aSum;
+    myY /= aSum;
+    myZ /= aSum;
+    myW /= aSum;
+  }
+  else
+  {
+    SetIdent();
+  }
+}
+
+void gp_Quaternion::Normalize()
+{
+  Standard_Real aNorm = Norm();
+  if (aNorm < gp::Resolution())
+  {
+    // Too small to divide by safely: bring the length near 1 first (the zero quaternion becomes
+    // the identity).
+    StabilizeLength();
+    aNorm = Norm();
+  }
+  Scale(1.0 / aNorm);
+}
+
+Standard_Real gp_Quaternion::GetRotationAngle() const
+{
+  const Standard_Real aVecLen = Sqrt(myX * myX + myY * myY + myZ * myZ);
+  return angleFromHalves(aVecLen, myW);
+}
+
+gp_Vec gp_Quaternion::Multiply(const gp_Vec& theVec) const
+{
+  const Standard_Real aVx = theVec.X();
+  const Standard_Real aVy = theVec.Y();
+  const Standard_Real aVz = theVec.Z();
+
+  // First product: the pure quaternion v against this one.
+  const Standard_Real aPx = aVx * myW + aVz * myY - aVy * myZ;
+  const Standard_Real aPy = aVy * myW + aVx * myZ - aVz * myX;
+  const Standard_Real aPz = aVz * myW + aVy * myX - aVx * myY;
+  const Standard_Real aPw = aVx * myX + aVy * myY + aVz * myZ;
+
+  // Second product: this one against the first, vector part only.
+  const Standard_Real aRx = myW * aPx + myX * aPw + myY * aPz - myZ * aPy;
+  const Standard_Real aRy = myW * aPy + myY * aPw + myZ * aPx - myX * aPz;
+  const Standard_Real aRz = myW * aPz + myZ * aPw + myX * aPy - myY * aPx;
+
+  return gp_Vec(aRx, aRy, aRz) * (1.0 / SquareNorm());
+}
+
+TKMATHLITE_NS_END
