@@ -23,12 +23,12 @@ public:
   Standard_EXPORT Standard_Failure& operator=(const Standard_Failure& theOther);
   Standard_EXPORT ~Standard_Failure();
 
-  //! Writes "address : ClassName" and, when there is a message, ": message".
+  //! Writes "address : ClassName", then ": message" when there is a message, then the stack text.
   Standard_EXPORT void Print(Standard_OStream& theStream) const;
   //! The message; never a null pointer.
   Standard_EXPORT virtual Standard_CString GetMessageString() const;
   Standard_EXPORT virtual void SetMessageString(const Standard_CString theMessage);
-  //! The stack text; empty unless one was given.
+  //! The stack text: the one given, or a backtrace when SetDefaultStackTraceLength asked for one.
   Standard_EXPORT virtual Standard_CString GetStackString() const;
   Standard_EXPORT virtual void SetStackString(const Standard_CString theStack);
 
@@ -42,11 +42,12 @@ public:
   Standard_EXPORT static void Raise(const Standard_CString theMessage = "");
   Standard_EXPORT static void Raise(const Standard_SStream& theReason);
 
-  //! Stack traces are not collected: the length is always 0.
+  //! Frames of backtrace recorded in the stack text of each new failure (0, the default: none).
   Standard_EXPORT static Standard_Integer DefaultStackTraceLength();
   Standard_EXPORT static void SetDefaultStackTraceLength(Standard_Integer theNbStackTraces);
 
-  //! Same as Reraise().
+  //! Reports the failure on stderr and ends the process with status 1: with no OCCT handler frame
+  //! to jump to, this is what OCCT does.
   Standard_EXPORT void Jump();
 
 protected:

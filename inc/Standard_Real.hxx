@@ -83,12 +83,12 @@ inline Standard_Real IntegerPart(const Standard_Real theValue)
   return theValue > 0 ? std::floor(theValue) : std::ceil(theValue);
 }
 inline Standard_Real Log10(const Standard_Real theValue) { return std::log10(theValue); }
-//! The larger value; on a tie or a NaN second argument, the first.
+//! The larger value: the first on a tie, the second when they are unordered (a NaN on either side).
 inline Standard_Real Max(const Standard_Real theA, const Standard_Real theB)
 {
   return theA >= theB ? theA : theB;
 }
-//! The smaller value; on a tie or a NaN second argument, the first.
+//! The smaller value: the first on a tie, the second when they are unordered (a NaN on either side).
 inline Standard_Real Min(const Standard_Real theA, const Standard_Real theB)
 {
   return theA <= theB ? theA : theB;

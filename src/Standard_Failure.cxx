@@ -3,9 +3,13 @@
 #include "Standard_Failure.hxx"
 
 #include <cxxabi.h>
+#include <execinfo.h>
+#include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <typeinfo>
+#include <vector>
 
 TKMATHLITE_NS_BEGIN
 
@@ -27,9 +31,39 @@ std::string textOrEmpty(const char* theText)
 {
   return theText != nullptr ? std::string(theText) : std::string();
 }
+
+//! Frames recorded into the stack text of each new failure; 0 (the default) records none.
+std::atomic<int> THE_STACK_FRAMES(0);
+
+//! Frames this file adds on top of the caller's when it records a backtrace.
+const int THE_OWN_FRAMES = 2;
+
+//! The caller's backtrace framed as OCCT frames it, or nothing when recording is off.
+std::string recordedStack()
+{
+  const int aWanted = THE_STACK_FRAMES.load();
+  if (aWanted <= 0)
+  {
+    return std::string();
+  }
+  std::vector<void*> aFrames(static_cast<size_t>(aWanted + THE_OWN_FRAMES));
+  const int aCount = backtrace(aFrames.data(), static_cast<int>(aFrames.size()));
+  char** aSymbols = backtrace_symbols(aFrames.data(), aCount);
+  std::string aText = "\n==Backtrace==";
+  for (int i = THE_OWN_FRAMES; i < aCount; ++i)
+  {
+    aText += "\n";
+    aText += aSymbols != nullptr ? aSymbols[i] : "?";
+  }
+  std::free(aSymbols);
+  return aText + "\n=============";
+}
 } // namespace
 
-Standard_Failure::Standard_Failure() {}
+Standard_Failure::Standard_Failure()
+    : myStackTrace(recordedStack())
+{
+}
 
 Standard_Failure::Standard_Failure(const Standard_Failure& theOther)
     : Standard_Transient(theOther),
@@ -39,7 +73,8 @@ Standard_Failure::Standard_Failure(const Standard_Failure& theOther)
 }
 
 Standard_Failure::Standard_Failure(const Standard_CString theDesc)
-    : myMessage(textOrEmpty(theDesc))
+    : myMessage(textOrEmpty(theDesc)),
+      myStackTrace(recordedStack())
 {
 }
 
@@ -65,6 +100,7 @@ void Standard_Failure::Print(Standard_OStream& theStream) const
   {
     theStream << ": " << myMessage;
   }
+  theStream << myStackTrace;
 }
 
 Standard_CString Standard_Failure::GetMessageString() const { return myMessage.c_str(); }
@@ -107,11 +143,22 @@ void Standard_Failure::Raise(const Standard_SStream& theReason)
   anError.Reraise(theReason);
 }
 
-Standard_Integer Standard_Failure::DefaultStackTraceLength() { return 0; }
+Standard_Integer Standard_Failure::DefaultStackTraceLength() { return THE_STACK_FRAMES.load(); }
 
-void Standard_Failure::SetDefaultStackTraceLength(Standard_Integer) {}
+void Standard_Failure::SetDefaultStackTraceLength(Standard_Integer theNbStackTraces)
+{
+  THE_STACK_FRAMES.store(theNbStackTraces);
+}
 
-void Standard_Failure::Jump() { Reraise(); }
+void Standard_Failure::Jump()
+{
+  // No handler frame exists outside OCCT's signal-catching mode, so OCCT reports and ends the process.
+  std::fflush(stdout);
+  std::fprintf(stderr, "*** Abort *** an exception was raised, but no catch was found.\n\t... The exception is:%s\n",
+               GetMessageString());
+  std::fflush(stderr);
+  std::exit(1);
+}
 
 void Standard_Failure::Throw() const { throw *this; }
 

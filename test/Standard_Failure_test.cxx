@@ -115,3 +115,23 @@ TEST(Standard_Failure, RaiseIfMacrosThrowWhenTheConditionHolds)
   EXPECT_THROW({ Standard_DomainError_Raise_if(true, "d") }, Standard_DomainError);
   EXPECT_THROW({ gp_VectorWithNullMagnitude_Raise_if(true, "v") }, gp_VectorWithNullMagnitude);
 }
+
+TEST(Standard_Failure, JumpReportsAndEndsTheProcess)
+{
+  Standard_NumericError anError("bad value");
+  EXPECT_EXIT(anError.Jump(), testing::ExitedWithCode(1), "no catch was found\\.\n\t\\.\\.\\. The exception is:bad value");
+}
+
+TEST(Standard_Failure, StackLengthAddsABacktraceToNewFailures)
+{
+  ASSERT_EQ(Standard_Failure::DefaultStackTraceLength(), 0);
+  Standard_Failure::SetDefaultStackTraceLength(4);
+  const Standard_RangeError aTraced("traced");
+  Standard_Failure::SetDefaultStackTraceLength(0);
+  const Standard_RangeError aPlain("plain");
+  EXPECT_EQ(std::string(aTraced.GetStackString()).rfind("\n==Backtrace==", 0), 0u) << aTraced.GetStackString();
+  EXPECT_STREQ(aPlain.GetStackString(), "");
+  std::ostringstream aText;
+  aTraced.Print(aText);
+  EXPECT_NE(aText.str().find(": traced\n==Backtrace=="), std::string::npos) << aText.str();
+}

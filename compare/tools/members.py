@@ -16,7 +16,7 @@ import sys
 IN_SCOPE = [
     "gp.hxx", "gp_XYZ.hxx", "gp_Mat.hxx", "gp_Vec.hxx", "gp_Dir.hxx", "gp_Pnt.hxx", "gp_Ax1.hxx",
     "gp_Ax2.hxx", "gp_Ax3.hxx", "gp_Trsf.hxx", "gp_Quaternion.hxx", "gp_QuaternionSLerp.hxx",
-    "gp_QuaternionNLerp.hxx", "Precision.hxx", "Standard_Real.hxx", "Standard_Integer.hxx",
+    "gp_QuaternionNLerp.hxx", "Precision.hxx", "Standard_Real.hxx", "Standard_Integer.hxx", "Standard_Failure.hxx",
 ]
 
 # Words that open a declaration which is no member function.
