@@ -1,85 +1,10 @@
 // TKMath-lite comparison cases of gp_Pnt against OCCT 7.6.3: every public member, on the harness families.
 #include "harness/Compare_Build.hxx"
-
-#include <cstdio>
+#include "harness/Compare_JsonText.hxx"
 
 #include <gp_Pnt.hxx>
 
 CMP_SIDE_BEGIN
-
-namespace
-{
-
-//! Writes theP's JSON record into several kinds of stream and emits the texts.
-void dumpEverywhere(cmp::In& in, cmp::Out& out, const gp_Pnt& theP)
-{
-  static const char* const kPrefixes[] = {"", "{", "x", ", ", "\"a\": 1"};
-  const char* aPrefix = kPrefixes[in.pick(5)];
-  const int aPrecision = in.pick(2) == 0 ? 6 : 17;
-  std::stringstream aStream;
-  aStream.precision(aPrecision);
-  aStream << aPrefix;
-  theP.DumpJson(aStream, in.pick(3) - 1);
-  theP.DumpJson(aStream);
-  out.text(aStream.str());
-  std::ostringstream anOut;
-  anOut.precision(aPrecision);
-  anOut << aPrefix;
-  theP.DumpJson(anOut);
-  out.text(anOut.str());
-}
-
-//! A double printed so that it reads back exactly.
-std::string exact(double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%.17g", theValue);
-  return aBuffer;
-}
-
-//! Record texts for the reader: well formed, after ", ", other names, truncated, malformed values.
-std::string recordText(cmp::In& in, const std::string& theName)
-{
-  const std::string aGood = "\"" + theName + "\": [" + exact(in.real()) + ", " + exact(in.real()) + ", "
-                          + exact(in.real()) + "]";
-  switch (in.pick(12))
-  {
-    case 0: return ", " + aGood;
-    case 1: return "\"gp_XYZ\": [1, 2, 3]";
-    case 2: return aGood.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aGood.size()) + 1)));
-    case 3: return "\"" + theName + "\": [1, 2]";
-    case 4: return "\"" + theName + "\": [1,2,3]";
-    case 5: return "\"" + theName + "\": [abc, 2, 3]";
-    case 6: return "\"" + theName + "\": [, 2, 3]";
-    case 7: return "\"" + theName + "\": [0x1p-3, inf, -nan] tail";
-    case 8: return "\"gp_XYZ\": [1, 2, 3], " + aGood;
-    case 9: {
-      std::string aCut = "\"" + theName + "\": [1, 2";
-      aCut.push_back('\0');
-      return aCut + ", 3]";
-    }
-    case 10: return "\"" + theName + "\": [ 1e400,  -1e-400, 2]]";
-    default: return aGood;
-  }
-}
-
-//! A start position: 1 mostly, also before the text, at and past its end, and inside it.
-int recordPos(cmp::In& in, const std::string& theText)
-{
-  const int aLength = static_cast<int>(theText.size());
-  switch (in.pick(8))
-  {
-    case 0: return in.pick(2) == 0 ? 0 : -1;
-    case 1: return aLength + in.pick(2);
-    case 2: return 1 + in.pick(aLength + 2);
-    default: {
-      const std::string::size_type aSecond = theText.find(", \"", 1);
-      return (aSecond != std::string::npos && in.flag()) ? static_cast<int>(aSecond) + 1 : 1;
-    }
-  }
-}
-
-} // namespace
 
 CMP_CASE(gp_Pnt, "gp_Pnt()", random)
 {
@@ -380,33 +305,12 @@ CMP_CASE(gp_Pnt, "Translated(gp_Pnt, gp_Pnt) const", random)
 
 CMP_CASE(gp_Pnt, "DumpJson(Standard_OStream, Standard_Integer) const", random)
 {
-  dumpEverywhere(in, out, pnt(in));
+  dumpEverywhere(in, out, pnt(in), 1);
 }
 
 CMP_CASE(gp_Pnt, "InitFromJson(Standard_SStream, Standard_Integer)", json)
 {
-  const std::string aText = recordText(in, "gp_Pnt");
-  int aPos = recordPos(in, aText);
-  std::stringstream aStream;
-  aStream << aText;
-  if (in.flag())
-  {
-    char aChar = 0;
-    aStream.get(aChar);
-  }
-  gp_Pnt aP(7.0, 8.0, 9.0);
-  try
-  {
-    out.put(aP.InitFromJson(aStream, aPos));
-  }
-  catch (const Standard_Failure&)
-  {
-    emit(out, aP);
-    out.put(aPos);
-    throw;
-  }
-  emit(out, aP);
-  out.put(aPos);
+  readRecord(in, out, "gp_Pnt", gp_Pnt(7.0, 8.0, 9.0));
 }
 
 CMP_CASE(gp_Pnt, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip)

@@ -91,6 +91,19 @@ static gp_Trsf trsfOfKind(cmp::In& in, const int theKind)
   return aT;
 }
 
+//! The transformation of the kind the case index selects (the cases walk through every kind in turn).
+static gp_Trsf trsfOfCase(cmp::In& in)
+{
+  return trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+}
+
+//! The second of a pair: its kind changes every kTrsfKinds cases, so that trsfOfCase() then
+//! pairedTrsfOfCase() meet every pair of kinds.
+static gp_Trsf pairedTrsfOfCase(cmp::In& in)
+{
+  return trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+}
+
 //! A transformation of any kind: the harness builder, or one of trsfOfKind's.
 static gp_Trsf anyTrsf(cmp::In& in)
 {
@@ -298,7 +311,7 @@ CMP_CASE(gp_Trsf, "SetTranslation(gp_Pnt, gp_Pnt)", random)
 
 CMP_CASE(gp_Trsf, "SetTranslationPart(gp_Vec)", forms)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   if (in.pick(4) == 0)
   {
     aT.SetForm(static_cast<gp_TrsfForm>(in.form()));
@@ -316,7 +329,7 @@ CMP_CASE(gp_Trsf, "SetTranslationPart(gp_Vec)", forms)
 
 CMP_CASE(gp_Trsf, "SetScaleFactor(Standard_Real)", forms)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   if (in.pick(4) == 0)
   {
     aT.SetForm(static_cast<gp_TrsfForm>(in.form()));
@@ -401,7 +414,7 @@ CMP_CASE(gp_Trsf, "GetRotation() const", random)
 
 CMP_CASE(gp_Trsf, "VectorialPart() const", forms)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   if (in.pick(3) == 0)
   {
     aT.SetScaleFactor(scaleFactor(in));
@@ -425,7 +438,7 @@ CMP_CASE_N(gp_Trsf, "Value(Standard_Integer, Standard_Integer) const", indices, 
 
 CMP_CASE(gp_Trsf, "Invert()", forms)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   try
   {
     aT.Invert();
@@ -440,7 +453,7 @@ CMP_CASE(gp_Trsf, "Invert()", forms)
 CMP_CASE(gp_Trsf, "Invert()", nullscale)
 {
   // a scale that underflowed to 0 (or a denormal) through Multiply: the only way past the setters' checks
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   gp_Trsf aTiny;
   aTiny.SetScale(pnt(in), in.flag() ? 1e-200 : -1e-160);
   aT.Multiply(aTiny);
@@ -466,59 +479,59 @@ CMP_CASE(gp_Trsf, "Inverted() const", random)
 // outside the enum included), each pair 20 times with fresh draws.
 CMP_CASE(gp_Trsf, "Multiply(gp_Trsf)", pairs)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
-  const gp_Trsf aU = trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
+  const gp_Trsf aU = pairedTrsfOfCase(in);
   aT.Multiply(aU);
   emit(out, aT);
 }
 
 CMP_CASE(gp_Trsf, "Multiply(gp_Trsf)", self)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   aT.Multiply(aT);
   emit(out, aT);
 }
 
 CMP_CASE(gp_Trsf, "Multiplied(gp_Trsf) const", pairs)
 {
-  const gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
-  const gp_Trsf aU = trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+  const gp_Trsf aT = trsfOfCase(in);
+  const gp_Trsf aU = pairedTrsfOfCase(in);
   emit(out, aT.Multiplied(aU));
 }
 
 CMP_CASE(gp_Trsf, "operator*(gp_Trsf) const", pairs)
 {
-  const gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
-  const gp_Trsf aU = trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+  const gp_Trsf aT = trsfOfCase(in);
+  const gp_Trsf aU = pairedTrsfOfCase(in);
   emit(out, aT * aU);
 }
 
 CMP_CASE(gp_Trsf, "operator*=(gp_Trsf)", pairs)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
-  const gp_Trsf aU = trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
+  const gp_Trsf aU = pairedTrsfOfCase(in);
   aT *= aU;
   emit(out, aT);
 }
 
 CMP_CASE(gp_Trsf, "PreMultiply(gp_Trsf)", pairs)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
-  const gp_Trsf aU = trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
+  const gp_Trsf aU = pairedTrsfOfCase(in);
   aT.PreMultiply(aU);
   emit(out, aT);
 }
 
 CMP_CASE(gp_Trsf, "PreMultiply(gp_Trsf)", self)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   aT.PreMultiply(aT);
   emit(out, aT);
 }
 
 CMP_CASE(gp_Trsf, "Power(Standard_Integer)", forms)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   const int aN = exponent(in);
   try
   {
@@ -533,7 +546,7 @@ CMP_CASE(gp_Trsf, "Power(Standard_Integer)", forms)
 
 CMP_CASE(gp_Trsf, "Power(Standard_Integer)", nullscale)
 {
-  gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  gp_Trsf aT = trsfOfCase(in);
   gp_Trsf aTiny;
   aTiny.SetScale(pnt(in), 1e-200);
   aT.Multiply(aTiny);
@@ -552,7 +565,7 @@ CMP_CASE(gp_Trsf, "Power(Standard_Integer)", nullscale)
 
 CMP_CASE(gp_Trsf, "Powered(Standard_Integer) const", forms)
 {
-  const gp_Trsf aT = trsfOfKind(in, in.caseIndex() % kTrsfKinds);
+  const gp_Trsf aT = trsfOfCase(in);
   emit(out, aT.Powered(exponent(in)));
 }
 

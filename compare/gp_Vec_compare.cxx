@@ -1,5 +1,6 @@
 // TKMath-lite comparison cases of gp_Vec against OCCT 7.6.3: every public member, on the harness families.
 #include "harness/Compare_Build.hxx"
+#include "harness/Compare_JsonText.hxx"
 
 #include <gp_Vec.hxx>
 
@@ -36,26 +37,6 @@ double linearTol(cmp::In& in)
     case 2: return std::fabs(in.ordinary());
     default: return in.real();
   }
-}
-
-//! Writes theV's JSON record into several kinds of stream and emits the texts.
-void dumpEverywhere(cmp::In& in, cmp::Out& out, const gp_Vec& theV)
-{
-  static const char* const kPrefixes[] = {"", "{", "x", ", ", "\"a\": 1"};
-  const char* aPrefix = kPrefixes[in.pick(5)];
-  const int aPrecision = in.pick(2) == 0 ? 6 : 17;
-  std::stringstream aStream;
-  aStream.precision(aPrecision);
-  aStream << aPrefix;
-  theV.DumpJson(aStream, in.pick(3) - 1);
-  theV.DumpJson(aStream);
-  out.text(aStream.str());
-  std::ostringstream anOut;
-  anOut.precision(aPrecision);
-  anOut << aPrefix;
-  theV.DumpJson(anOut);
-  theV.DumpJson(anOut);
-  out.text(anOut.str());
 }
 
 } // namespace
@@ -692,7 +673,7 @@ CMP_CASE(gp_Vec, "Transformed(gp_Trsf) const", random)
 
 CMP_CASE(gp_Vec, "DumpJson(Standard_OStream, Standard_Integer) const", random)
 {
-  dumpEverywhere(in, out, vec(in));
+  dumpEverywhere(in, out, vec(in), 2);
 }
 
 CMP_SIDE_END

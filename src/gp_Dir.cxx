@@ -8,6 +8,7 @@
 #include "gp_Vec.hxx"
 #include "gp_XYZ.hxx"
 #include "TKMathLite_Json.hxx"
+#include "TKMathLite_Reflect.hxx"
 
 TKMATHLITE_NS_BEGIN
 
@@ -33,24 +34,6 @@ Standard_Real angleFromSine(const Standard_Real theCos, const Standard_Real theS
     return M_PI - asin(theSin);
   }
   return asin(theSin);
-}
-
-//! Replaces theXYZ by its reflection through the line along (theA, theB, theC), taken as unit:
-//! the symmetric matrix 2 n n^T - I applied with every product rounded alone.
-void reflectThroughLine(gp_XYZ& theXYZ, const Standard_Real theA, const Standard_Real theB, const Standard_Real theC)
-{
-  const Standard_Real anAB = 2.0 * theA * theB;
-  const Standard_Real anAC = 2.0 * theA * theC;
-  const Standard_Real aBC = 2.0 * theB * theC;
-  const Standard_Real aDiagA = 2.0 * theA * theA - 1.0;
-  const Standard_Real aDiagB = 2.0 * theB * theB - 1.0;
-  const Standard_Real aDiagC = 2.0 * theC * theC - 1.0;
-  const Standard_Real aX = theXYZ.X();
-  const Standard_Real aY = theXYZ.Y();
-  const Standard_Real aZ = theXYZ.Z();
-  theXYZ.SetX(aDiagA * aX + anAB * aY + anAC * aZ);
-  theXYZ.SetY(anAB * aX + aDiagB * aY + aBC * aZ);
-  theXYZ.SetZ(anAC * aX + aBC * aY + aDiagC * aZ);
 }
 
 } // namespace
@@ -80,7 +63,7 @@ Standard_Real gp_Dir::AngleWithRef(const gp_Dir& theOther, const gp_Dir& theVRef
 
 void gp_Dir::Mirror(const gp_Dir& theV)
 {
-  reflectThroughLine(myXYZ, theV.myXYZ.X(), theV.myXYZ.Y(), theV.myXYZ.Z());
+  TKMathLite_Reflect::ThroughLine(myXYZ, theV.myXYZ.X(), theV.myXYZ.Y(), theV.myXYZ.Z());
 }
 
 gp_Dir gp_Dir::Mirrored(const gp_Dir& theV) const
@@ -94,7 +77,7 @@ void gp_Dir::Mirror(const gp_Ax1& theA1)
 {
   // Reproduces OCCT 7.6.3: the axis' Y coordinate is used where its Z coordinate belongs.
   const gp_XYZ& anAxis = theA1.Direction().XYZ();
-  reflectThroughLine(myXYZ, anAxis.X(), anAxis.Y(), anAxis.Y());
+  TKMathLite_Reflect::ThroughLine(myXYZ, anAxis.X(), anAxis.Y(), anAxis.Y());
 }
 
 gp_Dir gp_Dir::Mirrored(const gp_Ax1& theA1) const

@@ -8,31 +8,9 @@
 #include "gp_Trsf.hxx"
 #include "gp_XYZ.hxx"
 #include "TKMathLite_Json.hxx"
+#include "TKMathLite_Reflect.hxx"
 
 TKMATHLITE_NS_BEGIN
-
-namespace
-{
-
-//! Replaces theXYZ by its reflection through the line along the unit vector (theA, theB, theC):
-//! v' = 2 (n . v) n - v written as the symmetric matrix 2 n n^T - I, every product rounded alone.
-void reflectThroughLine(gp_XYZ& theXYZ, const Standard_Real theA, const Standard_Real theB, const Standard_Real theC)
-{
-  const Standard_Real anAB = 2.0 * theA * theB;
-  const Standard_Real anAC = 2.0 * theA * theC;
-  const Standard_Real aBC = 2.0 * theB * theC;
-  const Standard_Real aDiagA = 2.0 * theA * theA - 1.0;
-  const Standard_Real aDiagB = 2.0 * theB * theB - 1.0;
-  const Standard_Real aDiagC = 2.0 * theC * theC - 1.0;
-  const Standard_Real aX = theXYZ.X();
-  const Standard_Real aY = theXYZ.Y();
-  const Standard_Real aZ = theXYZ.Z();
-  theXYZ.SetX(aDiagA * aX + anAB * aY + anAC * aZ);
-  theXYZ.SetY(anAB * aX + aDiagB * aY + aBC * aZ);
-  theXYZ.SetZ(anAC * aX + aBC * aY + aDiagC * aZ);
-}
-
-} // namespace
 
 Standard_Boolean gp_Vec::IsEqual(const gp_Vec& theOther, const Standard_Real theLinearTolerance,
                                  const Standard_Real theAngularTolerance) const
@@ -57,7 +35,7 @@ void gp_Vec::Mirror(const gp_Vec& theV)
   const Standard_Real aLength = theV.myXYZ.Modulus();
   if (aLength > gp::Resolution())
   {
-    reflectThroughLine(myXYZ, theV.myXYZ.X() / aLength, theV.myXYZ.Y() / aLength, theV.myXYZ.Z() / aLength);
+    TKMathLite_Reflect::ThroughLine(myXYZ, theV.myXYZ.X() / aLength, theV.myXYZ.Y() / aLength, theV.myXYZ.Z() / aLength);
   }
 }
 
@@ -71,7 +49,7 @@ gp_Vec gp_Vec::Mirrored(const gp_Vec& theV) const
 void gp_Vec::Mirror(const gp_Ax1& theA1)
 {
   const gp_XYZ& anAxis = theA1.Direction().XYZ();
-  reflectThroughLine(myXYZ, anAxis.X(), anAxis.Y(), anAxis.Z());
+  TKMathLite_Reflect::ThroughLine(myXYZ, anAxis.X(), anAxis.Y(), anAxis.Z());
 }
 
 gp_Vec gp_Vec::Mirrored(const gp_Ax1& theA1) const
