@@ -6,11 +6,11 @@
 #include "Standard_DomainError.hxx"
 
 //! Throws Standard_ConstructionError when CONDITION holds, unless No_Exception or No_Standard_ConstructionError is defined.
-#if !defined No_Exception && !defined No_Standard_ConstructionError
+#if defined(No_Exception) || defined(No_Standard_ConstructionError)
+  #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)
+#else
   #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE) \
     if (CONDITION) throw Standard_ConstructionError(MESSAGE);
-#else
-  #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN

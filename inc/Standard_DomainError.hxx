@@ -6,11 +6,11 @@
 #include "Standard_Failure.hxx"
 
 //! Throws Standard_DomainError when CONDITION holds, unless No_Exception or No_Standard_DomainError is defined.
-#if !defined No_Exception && !defined No_Standard_DomainError
+#if defined(No_Exception) || defined(No_Standard_DomainError)
+  #define Standard_DomainError_Raise_if(CONDITION, MESSAGE)
+#else
   #define Standard_DomainError_Raise_if(CONDITION, MESSAGE) \
     if (CONDITION) throw Standard_DomainError(MESSAGE);
-#else
-  #define Standard_DomainError_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN

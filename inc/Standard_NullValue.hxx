@@ -6,11 +6,11 @@
 #include "Standard_RangeError.hxx"
 
 //! Throws Standard_NullValue when CONDITION holds, unless No_Exception or No_Standard_NullValue is defined.
-#if !defined No_Exception && !defined No_Standard_NullValue
+#if defined(No_Exception) || defined(No_Standard_NullValue)
+  #define Standard_NullValue_Raise_if(CONDITION, MESSAGE)
+#else
   #define Standard_NullValue_Raise_if(CONDITION, MESSAGE) \
     if (CONDITION) throw Standard_NullValue(MESSAGE);
-#else
-  #define Standard_NullValue_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN

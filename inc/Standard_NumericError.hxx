@@ -6,11 +6,11 @@
 #include "Standard_Failure.hxx"
 
 //! Throws Standard_NumericError when CONDITION holds, unless No_Exception or No_Standard_NumericError is defined.
-#if !defined No_Exception && !defined No_Standard_NumericError
+#if defined(No_Exception) || defined(No_Standard_NumericError)
+  #define Standard_NumericError_Raise_if(CONDITION, MESSAGE)
+#else
   #define Standard_NumericError_Raise_if(CONDITION, MESSAGE) \
     if (CONDITION) throw Standard_NumericError(MESSAGE);
-#else
-  #define Standard_NumericError_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -6,11 +6,11 @@
 #include "Standard_DomainError.hxx"
 
 //! Throws Standard_RangeError when CONDITION holds, unless No_Exception or No_Standard_RangeError is defined.
-#if !defined No_Exception && !defined No_Standard_RangeError
+#if defined(No_Exception) || defined(No_Standard_RangeError)
+  #define Standard_RangeError_Raise_if(CONDITION, MESSAGE)
+#else
   #define Standard_RangeError_Raise_if(CONDITION, MESSAGE) \
     if (CONDITION) throw Standard_RangeError(MESSAGE);
-#else
-  #define Standard_RangeError_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN

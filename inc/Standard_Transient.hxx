@@ -1,4 +1,4 @@
-// TKMath-lite: Standard_Transient, the root of OCCT's exception hierarchy.
+// TKMath-lite: Standard_Transient, the base class Standard_Failure derives from.
 #ifndef TKMathLite_Standard_Transient_hxx
 #define TKMathLite_Standard_Transient_hxx
 #include "Standard_TypeDef.hxx"

@@ -17,15 +17,20 @@
 
 TKMATHLITE_NS_BEGIN
 
-typedef int Standard_Integer;
-typedef double Standard_Real;
+// Numbers and truth values.
 typedef bool Standard_Boolean;
+typedef int Standard_Integer;
 typedef float Standard_ShortReal;
-typedef char Standard_Character;
+typedef double Standard_Real;
+
+// Memory and time.
 typedef unsigned char Standard_Byte;
 typedef void* Standard_Address;
 typedef size_t Standard_Size;
 typedef std::time_t Standard_Time;
+
+// Characters, narrow then wide, and the two string pointers built on them.
+typedef char Standard_Character;
 typedef char Standard_Utf8Char;
 typedef unsigned char Standard_Utf8UChar;
 typedef char16_t Standard_ExtCharacter;

@@ -9,9 +9,9 @@
 
 TKMATHLITE_NS_BEGIN
 
-class gp_XYZ;
-class gp_Trsf;
 class gp_GTrsf;
+class gp_Trsf;
+class gp_XYZ;
 
 //! A 3x3 matrix; rows and columns are numbered 1..3. Entries are stored row by row.
 class gp_Mat
@@ -243,9 +243,10 @@ public:
   //! format, preceded by ", " when the stream already holds unread text; theDepth is ignored.
   Standard_EXPORT void DumpJson(Standard_OStream& theOStream, Standard_Integer theDepth = -1) const;
 
-  friend class gp_XYZ;
-  friend class gp_Trsf;
+  // These classes read and write the entries directly.
   friend class gp_GTrsf;
+  friend class gp_Trsf;
+  friend class gp_XYZ;
 
 private:
   Standard_Real myMat[3][3];
@@ -254,16 +255,8 @@ private:
 inline gp_Mat::gp_Mat(const Standard_Real theA11, const Standard_Real theA12, const Standard_Real theA13,
                       const Standard_Real theA21, const Standard_Real theA22, const Standard_Real theA23,
                       const Standard_Real theA31, const Standard_Real theA32, const Standard_Real theA33)
+: myMat{{theA11, theA12, theA13}, {theA21, theA22, theA23}, {theA31, theA32, theA33}}
 {
-  myMat[0][0] = theA11;
-  myMat[0][1] = theA12;
-  myMat[0][2] = theA13;
-  myMat[1][0] = theA21;
-  myMat[1][1] = theA22;
-  myMat[1][2] = theA23;
-  myMat[2][0] = theA31;
-  myMat[2][1] = theA32;
-  myMat[2][2] = theA33;
 }
 
 inline void gp_Mat::Add(const gp_Mat& theOther)

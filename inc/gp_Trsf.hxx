@@ -12,15 +12,15 @@
 
 TKMATHLITE_NS_BEGIN
 
-class gp_Pnt;
 class gp_Ax1;
 class gp_Ax2;
-class gp_Quaternion;
 class gp_Ax3;
+class gp_Pnt;
+class gp_Quaternion;
 class gp_Vec;
 
-// windows.h may define SetForm as a macro; it would rename the member below.
-#ifdef SetForm
+// Some platform headers (windows.h) provide a SetForm macro, which would rewrite the member name.
+#if defined(SetForm)
   #undef SetForm
 #endif
 
@@ -99,10 +99,10 @@ public:
   //! The form tag.
   gp_TrsfForm Form() const { return myForm; }
 
-  //! The scale factor s.
+  //! s in x -> s * (M * x) + t; -1 for the point and plane mirrors.
   Standard_Real ScaleFactor() const { return myScale; }
 
-  //! The translation t.
+  //! t in x -> s * (M * x) + t.
   const gp_XYZ& TranslationPart() const { return myLoc; }
 
   //! Axis and angle of the rotation carried by M (scale ignored); always returns true.
@@ -114,7 +114,7 @@ public:
   //! The linear part s * M (for the scale and point-mirror forms only the diagonal is scaled).
   Standard_EXPORT gp_Mat VectorialPart() const;
 
-  //! The homogeneous matrix M, without the scale factor.
+  //! M itself, with s not applied.
   const gp_Mat& HVectorialPart() const { return myMatrix; }
 
   //! Entry (theRow, theCol) of the 3x4 matrix: s * Mij for theCol <= 3, t_i for theCol = 4;
@@ -208,52 +208,42 @@ inline gp_Trsf::gp_Trsf()
 
 inline void gp_Trsf::SetMirror(const gp_Pnt& theP)
 {
-  myForm = gp_PntMirror;
-  myScale = -1.0;
-  myLoc = theP.XYZ();
+  // x -> -x + 2P: the identity matrix with scale -1, and twice the centre as translation.
   myMatrix.SetIdentity();
-  myLoc.Multiply(2.0);
+  myLoc = theP.XYZ().Multiplied(2.0);
+  myScale = -1.0;
+  myForm = gp_PntMirror;
 }
 
 inline void gp_Trsf::SetTranslation(const gp_Vec& theV)
 {
-  myForm = gp_Translation;
-  myScale = 1.0;
-  myMatrix.SetIdentity();
   myLoc = theV.XYZ();
+  myMatrix.SetIdentity();
+  myScale = 1.0;
+  myForm = gp_Translation;
 }
 
 inline void gp_Trsf::SetTranslation(const gp_Pnt& theP1, const gp_Pnt& theP2)
 {
-  myForm = gp_Translation;
-  myScale = 1.0;
+  myLoc = theP2.XYZ() - theP1.XYZ();
   myMatrix.SetIdentity();
-  myLoc = (theP2.XYZ()).Subtracted(theP1.XYZ());
+  myScale = 1.0;
+  myForm = gp_Translation;
 }
 
 inline Standard_Real gp_Trsf::Value(const Standard_Integer theRow, const Standard_Integer theCol) const
 {
   Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 4,
                                "gp_Trsf::Value: index outside rows 1..3, columns 1..4");
-  if (theCol < 4)
-  {
-    return myScale * myMatrix.Value(theRow, theCol);
-  }
-  return myLoc.Coord(theRow);
+  // Columns 1..3 are the scaled matrix, column 4 the translation.
+  return theCol < 4 ? myScale * myMatrix.Value(theRow, theCol) : myLoc.Coord(theRow);
 }
 
 inline void gp_Trsf::Transforms(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ) const
 {
   gp_XYZ aPoint(theX, theY, theZ);
-  aPoint.Multiply(myMatrix);
-  if (myScale != 1.0)
-  {
-    aPoint.Multiply(myScale);
-  }
-  aPoint.Add(myLoc);
-  theX = aPoint.X();
-  theY = aPoint.Y();
-  theZ = aPoint.Z();
+  Transforms(aPoint);
+  aPoint.Coord(theX, theY, theZ);
 }
 
 inline void gp_Trsf::Transforms(gp_XYZ& theCoord) const
