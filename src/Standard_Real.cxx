@@ -29,10 +29,11 @@ const Standard_Real kArcArgLimit = 1.0 + DBL_EPSILON;
 const Standard_Real kHyperbolicArgLimit = 0x1.633ce8fb9f87ep+9;
 
 //! Coefficients of the polynomial p(t) in ACosApprox: acos(1 - t) ~ p(t) / sqrt(2 t) on (0, 1].
-//! A low-order fit, off by up to about 2e-2 radian at t = 1. Written as the exact doubles the
-//! library's output pins down: changing any one of them by a single ulp changes the result's bits
-//! on part of a 3-million-point sweep of (-1, 1). kApproxCoef0 makes p(0) slightly negative, so the
-//! approximation dips below zero just under 1 and grows like -1/sqrt(t) there.
+//! A low-order fit, off by up to about 2e-2 radian at t = 1. Measured, not designed: these are the
+//! only doubles that reproduce TKernel's output bit for bit (tools/acosapprox-fit derives them from
+//! the library's outputs alone and checks 5 million points; one ulp off any of them breaks hundreds
+//! to millions of outputs). kApproxCoef0 makes p(0) slightly negative, so the approximation dips
+//! below zero just under 1 and grows like -1/sqrt(t) there.
 const Standard_Real kApproxCoef0 = -0x1.e5d1f3add1892p-18;
 const Standard_Real kApproxCoef1 = 0x1.00098eaa6ea96p+1;
 const Standard_Real kApproxCoef2 = 0x1.4fb05d34b9305p-3;
