@@ -8,10 +8,10 @@
 
 TKMATHLITE_NS_BEGIN
 
-class gp_Pnt;
-class gp_Dir;
-class gp_Ax1;
 class gp_Ax2;
+class gp_Ax1;
+class gp_Dir;
+class gp_Pnt;
 
 //! Package-level constants of gp. Each accessor returns a reference to one object made on first use.
 class gp

@@ -2,16 +2,16 @@
 #ifndef TKMathLite_gp_Ax1_hxx
 #define TKMathLite_gp_Ax1_hxx
 
-#include "gp_Pnt.hxx"
 #include "gp_Dir.hxx"
+#include "gp_Pnt.hxx"
 #include "Standard_OStream.hxx"
 #include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN
 
-class gp_Ax2;
-class gp_Trsf;
 class gp_Vec;
+class gp_Trsf;
+class gp_Ax2;
 
 //! An oriented line: a point (the location) and a unit vector (the direction).
 //! The default axis is the Z axis through the origin.
@@ -43,7 +43,7 @@ public:
   //! The unit direction.
   const gp_Dir& Direction() const { return vdir; }
 
-  //! The location point.
+  //! The point the axis passes through.
   const gp_Pnt& Location() const { return loc; }
 
   //! True when the directions are within theAngularTolerance of each other and each location lies
@@ -101,7 +101,7 @@ public:
   //! A copy reflected in the plane of A2.
   Standard_NODISCARD Standard_EXPORT gp_Ax1 Mirrored(const gp_Ax2& A2) const;
 
-  //! Rotates location and direction by theAngRad radians around theA1.
+  //! Turns the whole axis (point and direction) by theAngRad radians about the line theA1.
   void Rotate(const gp_Ax1& theA1, const Standard_Real theAngRad)
   {
     loc.Rotate(theA1, theAngRad);

@@ -1,17 +1,17 @@
-// TKMath-lite: gp_Ax2, a right-handed coordinate system in 3D space.
+// TKMath-lite: gp_Ax2, a located orthonormal frame whose X, Y and main direction form a direct triad.
 #ifndef TKMathLite_gp_Ax2_hxx
 #define TKMathLite_gp_Ax2_hxx
 
+#include "Precision.hxx"
 #include "gp_Ax1.hxx"
 #include "gp_Dir.hxx"
-#include "Precision.hxx"
 
 TKMATHLITE_NS_BEGIN
 
-class Standard_ConstructionError;
 class gp_Pnt;
-class gp_Trsf;
 class gp_Vec;
+class gp_Trsf;
+class Standard_ConstructionError;
 
 //! A right-handed frame: a location, a main direction N and the X and Y directions, with
 //! X x Y = N. The default frame is the standard one at the origin.
@@ -26,8 +26,8 @@ public:
   {
   }
 
-  //! The frame at P with main direction N and X the normalized projection of Vx on the plane
-  //! normal to N. Throws Standard_ConstructionError when Vx is parallel to N.
+  //! Origin P, main direction N; X is Vx with its N component removed, renormalized.
+  //! Vx along N leaves no such component: Standard_ConstructionError.
   gp_Ax2(const gp_Pnt& P, const gp_Dir& N, const gp_Dir& Vx)
       : axis(P, N),
         vydir(N),
@@ -37,8 +37,8 @@ public:
     vydir.Cross(vxdir);
   }
 
-  //! The frame at P with main direction V and X and Y chosen from V's smallest component.
-  //! Throws Standard_ConstructionError when V has a null modulus.
+  //! Origin P, main direction V; X and Y are picked automatically from V's smallest component.
+  //! A zero-length V cannot be normalized: Standard_ConstructionError.
   Standard_EXPORT gp_Ax2(const gp_Pnt& P, const gp_Dir& V);
 
   //! Moves the main axis to theA1, keeping X as close as possible to the old one.
@@ -50,37 +50,37 @@ public:
   //! Moves the frame to theP.
   void SetLocation(const gp_Pnt& theP) { axis.SetLocation(theP); }
 
-  //! X becomes the projection of theVx on the plane normal to N, Y = N x X.
-  //! Throws Standard_ConstructionError when theVx is parallel to N.
+  //! X becomes theVx minus its N component, renormalized; Y is then N x X.
+  //! With theVx along N nothing is left to normalize: Standard_ConstructionError.
   void SetXDirection(const gp_Dir& theVx)
   {
     vxdir = axis.Direction().CrossCrossed(theVx, axis.Direction());
     vydir = axis.Direction().Crossed(vxdir);
   }
 
-  //! X becomes theVy x N and Y = N x X. Throws Standard_ConstructionError when theVy is parallel to N.
+  //! X becomes theVy x N and Y = N x X; theVy along N gives a zero cross product: Standard_ConstructionError.
   void SetYDirection(const gp_Dir& theVy)
   {
     vxdir = theVy.Crossed(axis.Direction());
     vydir = (axis.Direction()).Crossed(vxdir);
   }
 
-  //! The angle between the main directions, in [0, pi].
+  //! How far N is turned from theOther's N, in radians within [0, pi].
   Standard_Real Angle(const gp_Ax2& theOther) const { return axis.Angle(theOther.axis); }
 
   //! The main axis (location and N).
   const gp_Ax1& Axis() const { return axis; }
 
-  //! The main direction N.
+  //! N, the unit normal of the frame's XY plane.
   const gp_Dir& Direction() const { return axis.Direction(); }
 
   //! The origin of the frame.
   const gp_Pnt& Location() const { return axis.Location(); }
 
-  //! The X direction.
+  //! X, a unit vector normal to N.
   const gp_Dir& XDirection() const { return vxdir; }
 
-  //! The Y direction.
+  //! Y, the unit vector N x X.
   const gp_Dir& YDirection() const { return vydir; }
 
   //! True when Other's location is within LinearTolerance of this XY plane and the main
@@ -210,54 +210,54 @@ private:
 
 inline void gp_Ax2::SetAxis(const gp_Ax1& theA1)
 {
-  const Standard_Real aCos = theA1.Direction() * vxdir;
-  if (Abs(Abs(aCos) - 1.) <= Precision::Angular())
+  const Standard_Real    aCos        = theA1.Direction() * vxdir;
+  const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
+  if (!isAlongOldX)
   {
-    // The new main direction lies along the old X: rotate the roles of the axes.
-    if (aCos > 0.)
-    {
-      vxdir = vydir;
-      vydir = axis.Direction();
-      axis  = theA1;
-    }
-    else
-    {
-      vxdir = axis.Direction();
-      axis  = theA1;
-    }
-  }
-  else
-  {
+    // General case: re-project the old X onto the new XY plane.
     axis  = theA1;
     vxdir = axis.Direction().CrossCrossed(vxdir, axis.Direction());
     vydir = axis.Direction().Crossed(vxdir);
+    return;
   }
+  // The new N is (anti)parallel to the old X, which cannot be projected: hand the roles on.
+  const gp_Dir anOldN = axis.Direction();
+  if (aCos > 0.)
+  {
+    vxdir = vydir;
+    vydir = anOldN;
+  }
+  else
+  {
+    vxdir = anOldN;
+  }
+  axis = theA1;
 }
 
 inline void gp_Ax2::SetDirection(const gp_Dir& theV)
 {
-  const Standard_Real aCos = theV * vxdir;
-  if (Abs(Abs(aCos) - 1.) <= Precision::Angular())
+  const Standard_Real    aCos        = theV * vxdir;
+  const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
+  if (!isAlongOldX)
   {
-    // The new main direction lies along the old X: rotate the roles of the axes.
-    if (aCos > 0.)
-    {
-      vxdir = vydir;
-      vydir = axis.Direction();
-      axis.SetDirection(theV);
-    }
-    else
-    {
-      vxdir = axis.Direction();
-      axis.SetDirection(theV);
-    }
-  }
-  else
-  {
+    // General case: re-project the old X onto the new XY plane.
     axis.SetDirection(theV);
     vxdir = theV.CrossCrossed(vxdir, theV);
     vydir = theV.Crossed(vxdir);
+    return;
   }
+  // The new N is (anti)parallel to the old X, which cannot be projected: hand the roles on.
+  const gp_Dir anOldN = axis.Direction();
+  if (aCos > 0.)
+  {
+    vxdir = vydir;
+    vydir = anOldN;
+  }
+  else
+  {
+    vxdir = anOldN;
+  }
+  axis.SetDirection(theV);
 }
 
 inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax2&       theOther,

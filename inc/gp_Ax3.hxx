@@ -1,4 +1,4 @@
-// TKMath-lite: gp_Ax3, a coordinate system in 3D space that may be right- or left-handed.
+// TKMath-lite: gp_Ax3, a located orthonormal frame of either handedness.
 #ifndef TKMathLite_gp_Ax3_hxx
 #define TKMathLite_gp_Ax3_hxx
 
@@ -28,8 +28,8 @@ public:
   //! The same frame as theA (always direct).
   gp_Ax3(const gp_Ax2& theA);
 
-  //! The direct frame at theP with main direction theN and X the normalized projection of theVx
-  //! on the plane normal to theN. Throws Standard_ConstructionError when theVx is parallel to theN.
+  //! Direct frame with origin theP and main direction theN; X is theVx stripped of its theN
+  //! component, renormalized. theVx along theN: Standard_ConstructionError.
   gp_Ax3(const gp_Pnt& theP, const gp_Dir& theN, const gp_Dir& theVx)
       : axis(theP, theN),
         vydir(theN),
@@ -67,7 +67,7 @@ public:
   //! Changes Y to the projection of theVy on the plane normal to N, keeping the handedness.
   void SetYDirection(const gp_Dir& theVy);
 
-  //! The angle between the main directions, in [0, pi].
+  //! How far N is turned from theOther's N, in radians within [0, pi].
   Standard_Real Angle(const gp_Ax3& theOther) const { return axis.Angle(theOther.axis); }
 
   //! The main axis (location and N).
@@ -76,16 +76,16 @@ public:
   //! The right-handed frame with the same location and X; its N is -N for an indirect frame.
   gp_Ax2 Ax2() const;
 
-  //! The main direction N.
+  //! N, the unit normal of the frame's XY plane.
   const gp_Dir& Direction() const { return axis.Direction(); }
 
-  //! The origin of the frame.
+  //! Where the frame sits (the point its three axes go through).
   const gp_Pnt& Location() const { return axis.Location(); }
 
-  //! The X direction.
+  //! X, a unit vector normal to N.
   const gp_Dir& XDirection() const { return vxdir; }
 
-  //! The Y direction.
+  //! Y, a unit vector normal to N and X (N x X or X x N, by handedness).
   const gp_Dir& YDirection() const { return vydir; }
 
   //! True when the frame is right-handed: (X x Y) . N > 0.
@@ -231,95 +231,74 @@ inline void gp_Ax3::SetAxis(const gp_Ax1& theA1)
 
 inline void gp_Ax3::SetDirection(const gp_Dir& theV)
 {
-  const Standard_Real aCos = theV.Dot(vxdir);
-  if (1. - Abs(aCos) <= Precision::Angular())
+  const Standard_Real    aCos        = theV.Dot(vxdir);
+  const Standard_Boolean isAlongOldX = 1. - Abs(aCos) <= Precision::Angular();
+  if (!isAlongOldX)
   {
-    // The new main direction lies along the old X: rotate the roles of the axes.
-    if (aCos > 0)
-    {
-      vxdir = vydir;
-      vydir = axis.Direction();
-    }
-    else
-    {
-      vxdir = axis.Direction();
-    }
-    axis.SetDirection(theV);
-  }
-  else
-  {
+    // General case: re-project the old X, then rebuild Y with the handedness it had before.
     const Standard_Boolean isRightHanded = Direct();
     axis.SetDirection(theV);
     vxdir = theV.CrossCrossed(vxdir, theV);
-    if (isRightHanded)
-    {
-      vydir = theV.Crossed(vxdir);
-    }
-    else
-    {
-      vydir = vxdir.Crossed(theV);
-    }
+    vydir = isRightHanded ? theV.Crossed(vxdir) : vxdir.Crossed(theV);
+    return;
   }
+  // theV is (anti)parallel to the old X: the roles of the old axes are passed along instead.
+  const gp_Dir anOldN = axis.Direction();
+  if (aCos > 0)
+  {
+    vxdir = vydir;
+    vydir = anOldN;
+  }
+  else
+  {
+    vxdir = anOldN;
+  }
+  axis.SetDirection(theV);
 }
 
 inline void gp_Ax3::SetXDirection(const gp_Dir& theVx)
 {
-  const Standard_Real aCos = theVx.Dot(axis.Direction());
-  if (1. - Abs(aCos) <= Precision::Angular())
+  const Standard_Real    aCos     = theVx.Dot(axis.Direction());
+  const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
+  if (!isAlongN)
   {
-    // The new X lies along the old main direction: the old X becomes the main direction.
-    if (aCos > 0)
-    {
-      axis.SetDirection(vxdir);
-      vydir = -vydir;
-    }
-    else
-    {
-      axis.SetDirection(vxdir);
-    }
-    vxdir = theVx;
-  }
-  else
-  {
+    // General case: project theVx on the XY plane, rebuild Y with the same handedness.
     const Standard_Boolean isRightHanded = Direct();
     vxdir = axis.Direction().CrossCrossed(theVx, axis.Direction());
-    if (isRightHanded)
-    {
-      vydir = axis.Direction().Crossed(vxdir);
-    }
-    else
-    {
-      vydir = vxdir.Crossed(axis.Direction());
-    }
+    vydir = isRightHanded ? axis.Direction().Crossed(vxdir) : vxdir.Crossed(axis.Direction());
+    return;
   }
+  // theVx is (anti)parallel to N: the old X takes N's place; Y flips when theVx points along N.
+  axis.SetDirection(vxdir);
+  if (aCos > 0)
+  {
+    vydir = -vydir;
+  }
+  vxdir = theVx;
 }
 
 inline void gp_Ax3::SetYDirection(const gp_Dir& theVy)
 {
-  const Standard_Real aCos = theVy.Dot(axis.Direction());
-  if (1. - Abs(aCos) <= Precision::Angular())
+  const Standard_Real    aCos     = theVy.Dot(axis.Direction());
+  const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
+  if (isAlongN)
   {
-    // The new Y lies along the old main direction: the old Y becomes the main direction.
+    // theVy is (anti)parallel to N: the old Y takes N's place; X flips when theVy points along N.
+    axis.SetDirection(vydir);
     if (aCos > 0)
     {
-      axis.SetDirection(vydir);
       vxdir = -vxdir;
     }
-    else
-    {
-      axis.SetDirection(vydir);
-    }
     vydir = theVy;
+    return;
   }
-  else
+  // General case: X from theVy x N, Y from N x X, then X turned back for a left-handed frame.
+  const Standard_Boolean wasLeftHanded = !Direct();
+  vxdir = theVy.Crossed(axis.Direction());
+  vydir = axis.Direction().Crossed(vxdir);
+  if (wasLeftHanded)
   {
-    const Standard_Boolean isRightHanded = Direct();
-    vxdir = theVy.Crossed(axis.Direction());
-    vydir = (axis.Direction()).Crossed(vxdir);
-    if (!isRightHanded)
-    {
-      vxdir.Reverse();
-    }
+    vxdir.Reverse();
   }
 }
 

@@ -9,10 +9,10 @@
 
 TKMATHLITE_NS_BEGIN
 
-class gp_Vec;
-class gp_Ax1;
-class gp_Ax2;
 class gp_Trsf;
+class gp_Vec;
+class gp_Ax2;
+class gp_Ax1;
 
 //! A direction: coordinates divided by their length whenever they are set. Setting coordinates whose
 //! length is <= gp::Resolution() throws Standard_ConstructionError.
@@ -118,7 +118,7 @@ public:
   //! The unit this ^ (theV1 ^ theV2); throws Standard_ConstructionError for a null result.
   Standard_NODISCARD gp_Dir CrossCrossed(const gp_Dir& theV1, const gp_Dir& theV2) const;
 
-  //! The cosine of the angle (scalar product).
+  //! x*x' + y*y' + z*z', which for two unit vectors is cos(angle), in [-1, 1].
   Standard_Real Dot(const gp_Dir& theOther) const { return myXYZ.Dot(theOther.myXYZ); }
   Standard_Real operator*(const gp_Dir& theOther) const { return Dot(theOther); }
 
@@ -131,7 +131,7 @@ public:
   //! Negates every coordinate.
   void Reverse() { myXYZ.Reverse(); }
 
-  //! The opposite direction.
+  //! A copy with every coordinate negated.
   Standard_NODISCARD gp_Dir Reversed() const
   {
     gp_Dir anOpp = *this;

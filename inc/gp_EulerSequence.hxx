@@ -11,13 +11,13 @@ TKMATHLITE_NS_BEGIN
 //! OCCT's; a value outside them is read by gp_Quaternion as gp_EulerAngles.
 enum gp_EulerSequence
 {
-  //! Classic Euler angles: the same as gp_Intrinsic_ZXZ.
+  //! Z, then the new X, then the new Z: numerically handled exactly like gp_Intrinsic_ZXZ.
   gp_EulerAngles,
 
-  //! Yaw, pitch and roll (nautical angles): the same as gp_Intrinsic_ZYX.
+  //! Heading about Z, then elevation about the new Y, then bank about the new X (gp_Intrinsic_ZYX).
   gp_YawPitchRoll,
 
-  //! Tait-Bryan orders: three distinct axes, fixed frame.
+  //! Each of X, Y, Z used once (Cardan orders); every turn is about an axis of the fixed frame.
   gp_Extrinsic_XYZ,
   gp_Extrinsic_XZY,
   gp_Extrinsic_YZX,
@@ -25,7 +25,7 @@ enum gp_EulerSequence
   gp_Extrinsic_ZXY,
   gp_Extrinsic_ZYX,
 
-  //! Tait-Bryan orders: three distinct axes, moving frame.
+  //! Each of X, Y, Z used once; every turn is about an axis of the frame carried along.
   gp_Intrinsic_XYZ,
   gp_Intrinsic_XZY,
   gp_Intrinsic_YZX,
@@ -33,7 +33,7 @@ enum gp_EulerSequence
   gp_Intrinsic_ZXY,
   gp_Intrinsic_ZYX,
 
-  //! Proper Euler orders: the first and third axes are the same, fixed frame.
+  //! Axis repeated in first and last place; turns about the fixed frame.
   gp_Extrinsic_XYX,
   gp_Extrinsic_XZX,
   gp_Extrinsic_YZY,
@@ -41,7 +41,7 @@ enum gp_EulerSequence
   gp_Extrinsic_ZYZ,
   gp_Extrinsic_ZXZ,
 
-  //! Proper Euler orders: the first and third axes are the same, moving frame.
+  //! Axis repeated in first and last place; turns about the frame carried along.
   gp_Intrinsic_XYX,
   gp_Intrinsic_XZX,
   gp_Intrinsic_YZY,

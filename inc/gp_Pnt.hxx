@@ -2,21 +2,19 @@
 #ifndef TKMathLite_gp_Pnt_hxx
 #define TKMathLite_gp_Pnt_hxx
 
-#include "Standard.hxx"
-#include "Standard_DefineAlloc.hxx"
-#include "Standard_Real.hxx"
-#include "Standard_Integer.hxx"
-#include "Standard_Boolean.hxx"
 #include "gp_XYZ.hxx"
+#include "Standard.hxx"
+#include "Standard_Boolean.hxx"
+#include "Standard_DefineAlloc.hxx"
+#include "Standard_Integer.hxx"
+#include "Standard_Real.hxx"
 
 TKMATHLITE_NS_BEGIN
 
-class gp_XYZ;
-class Standard_OutOfRange;
-class gp_Ax1;
-class gp_Ax2;
 class gp_Trsf;
 class gp_Vec;
+class gp_Ax2;
+class gp_Ax1;
 
 //! A point (X, Y, Z) with distances, barycentres, mirrors, rotations, scalings and transformations.
 class gp_Pnt
@@ -27,7 +25,7 @@ public:
   //! The origin (0, 0, 0).
   gp_Pnt() {}
 
-  //! The point with coordinates theCoord.
+  //! The point located at theCoord.
   gp_Pnt(const gp_XYZ& theCoord)
   : myXYZ(theCoord)
   {
@@ -53,13 +51,13 @@ public:
   void SetY(const Standard_Real theY) { myXYZ.SetY(theY); }
   void SetZ(const Standard_Real theZ) { myXYZ.SetZ(theZ); }
 
-  //! Replaces all three coordinates.
+  //! Overwrites X, Y and Z from theCoord.
   void SetXYZ(const gp_XYZ& theCoord) { myXYZ = theCoord; }
 
   //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index.
   Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
-  //! Copies the three coordinates out.
+  //! Writes X, Y and Z into theXp, theYp, theZp.
   void Coord(Standard_Real& theXp, Standard_Real& theYp, Standard_Real& theZp) const
   {
     myXYZ.Coord(theXp, theYp, theZp);
@@ -79,7 +77,7 @@ public:
   //! Writable access to the coordinates.
   gp_XYZ& ChangeCoord() { return myXYZ; }
 
-  //! Moves this to (theAlpha * this + theBeta * theP) / (theAlpha + theBeta); no check of the sum.
+  //! Moves this to the barycentre of itself (weight theAlpha) and theP (weight theBeta); a zero weight sum is not checked.
   void BaryCenter(const Standard_Real theAlpha, const gp_Pnt& theP, const Standard_Real theBeta)
   {
     myXYZ.SetLinearForm(theAlpha, myXYZ, theBeta, theP.myXYZ);
@@ -138,7 +136,7 @@ public:
     return aScaled;
   }
 
-  //! Applies the transformation theT.
+  //! Maps this through theT (rotation, scale and translation parts all apply).
   Standard_EXPORT void Transform(const gp_Trsf& theT);
 
   //! A copy transformed by theT.
@@ -183,9 +181,8 @@ private:
 
 TKMATHLITE_NS_END
 
-#include "gp_Trsf.hxx"
 #include "gp_Vec.hxx"
-#include "gp_XYZ.hxx"
+#include "gp_Trsf.hxx"
 
 TKMATHLITE_NS_BEGIN
 

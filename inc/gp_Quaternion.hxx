@@ -41,8 +41,8 @@ public:
     SetRotation(theVecFrom, theVecTo);
   }
 
-  //! The shortest-arc rotation that turns theVecFrom onto theVecTo; for opposite vectors the axis is
-  //! theVecFrom ^ theHelpCrossVec (see SetRotation).
+  //! The shortest-arc rotation that turns theVecFrom onto theVecTo; theHelpCrossVec picks the
+  //! half-turn axis for opposite vectors (see SetRotation).
   gp_Quaternion(const gp_Vec& theVecFrom, const gp_Vec& theVecTo, const gp_Vec& theHelpCrossVec)
   {
     SetRotation(theVecFrom, theVecTo, theHelpCrossVec);
@@ -64,8 +64,8 @@ public:
   //! vectors the axis is theVecFrom ^ X or theVecFrom ^ Z, whichever is better conditioned.
   Standard_EXPORT void SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo);
 
-  //! As SetRotation(theVecFrom, theVecTo), but for opposite vectors the axis is
-  //! theVecFrom ^ theHelpCrossVec.
+  //! As SetRotation(theVecFrom, theVecTo); only when the two point opposite ways is the
+  //! half-turn axis taken from theHelpCrossVec (crossed with theVecFrom) instead of guessed.
   Standard_EXPORT void SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
                                    const gp_Vec& theHelpCrossVec);
 

@@ -7,7 +7,7 @@
 TKMATHLITE_NS_BEGIN
 
 //! Interpolates component-wise along the chord between two unit quaternions, taking the shorter
-//! way round. The result is not normalized: its norm lies between sqrt(2)/2 and 1.
+//! way round. No renormalization: the chord midpoint can be as short as sqrt(2)/2, the ends are unit.
 class gp_QuaternionNLerp
 {
 public:

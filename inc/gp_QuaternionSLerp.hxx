@@ -1,4 +1,4 @@
-// TKMath-lite: gp_QuaternionSLerp, spherical linear interpolation between two rotations.
+// TKMath-lite: gp_QuaternionSLerp, constant-angular-speed blending of two rotations along the great arc.
 #ifndef TKMathLite_gp_QuaternionSLerp_hxx
 #define TKMathLite_gp_QuaternionSLerp_hxx
 

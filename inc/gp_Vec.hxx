@@ -10,11 +10,11 @@
 
 TKMATHLITE_NS_BEGIN
 
-class gp_Dir;
-class gp_Pnt;
-class gp_Ax1;
-class gp_Ax2;
 class gp_Trsf;
+class gp_Ax2;
+class gp_Ax1;
+class gp_Pnt;
+class gp_Dir;
 
 //! A free vector (X, Y, Z): the algebra of gp_XYZ plus angles, mirrors, rotations and transformations.
 class gp_Vec
@@ -25,10 +25,10 @@ public:
   //! The null vector (0, 0, 0).
   gp_Vec() {}
 
-  //! The vector with the coordinates of the unit direction theV.
+  //! A unit-length vector pointing along theV.
   gp_Vec(const gp_Dir& theV);
 
-  //! The vector with coordinates theCoord.
+  //! Takes its X, Y, Z from theCoord.
   gp_Vec(const gp_XYZ& theCoord)
   : myXYZ(theCoord)
   {
@@ -59,13 +59,13 @@ public:
   void SetY(const Standard_Real theY) { myXYZ.SetY(theY); }
   void SetZ(const Standard_Real theZ) { myXYZ.SetZ(theZ); }
 
-  //! Replaces all three coordinates.
+  //! Overwrites X, Y and Z from theCoord.
   void SetXYZ(const gp_XYZ& theCoord) { myXYZ = theCoord; }
 
   //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index.
   Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
-  //! Copies the three coordinates out.
+  //! Writes X, Y and Z into theXv, theYv, theZv.
   void Coord(Standard_Real& theXv, Standard_Real& theYv, Standard_Real& theZv) const
   {
     theXv = myXYZ.X();
@@ -78,7 +78,7 @@ public:
   Standard_Real Y() const { return myXYZ.Y(); }
   Standard_Real Z() const { return myXYZ.Z(); }
 
-  //! The coordinates as a gp_XYZ.
+  //! Read access to the stored gp_XYZ triple.
   const gp_XYZ& XYZ() const { return myXYZ; }
 
   //! True when the magnitudes differ by at most theLinearTolerance and, for two vectors both longer than
@@ -103,11 +103,11 @@ public:
     return anAngle <= theAngularTolerance || M_PI - anAngle <= theAngularTolerance;
   }
 
-  //! The angle to theOther in [0, pi]; throws gp_VectorWithNullMagnitude if either magnitude is <= Resolution.
+  //! Unsigned angle to theOther, within [0, pi]; gp_VectorWithNullMagnitude when either length is <= Resolution.
   Standard_Real Angle(const gp_Vec& theOther) const;
 
   //! The angle to theOther in [-pi, pi], positive when this ^ theOther points along theVRef;
-  //! throws gp_VectorWithNullMagnitude if any of the three magnitudes is <= Resolution.
+  //! this, theOther or theVRef no longer than Resolution: gp_VectorWithNullMagnitude.
   Standard_Real AngleWithRef(const gp_Vec& theOther, const gp_Vec& theVRef) const;
 
   //! The Euclidean length.
@@ -172,7 +172,7 @@ public:
   void Cross(const gp_Vec& theRight) { myXYZ.Cross(theRight.myXYZ); }
   void operator^=(const gp_Vec& theRight) { Cross(theRight); }
 
-  //! The cross product this ^ theRight.
+  //! A new vector normal to both operands, |this| |theRight| sin(angle) long (right-hand rule).
   Standard_NODISCARD gp_Vec Crossed(const gp_Vec& theRight) const
   {
     gp_Vec aProd = *this;
@@ -190,10 +190,10 @@ public:
     return myXYZ.CrossSquareMagnitude(theRight.myXYZ);
   }
 
-  //! Replaces this by this ^ (theV1 ^ theV2).
+  //! In place: this becomes this ^ (theV1 ^ theV2), i.e. the double cross with theV1 ^ theV2 first.
   void CrossCross(const gp_Vec& theV1, const gp_Vec& theV2) { myXYZ.CrossCross(theV1.myXYZ, theV2.myXYZ); }
 
-  //! this ^ (theV1 ^ theV2).
+  //! Returns the double cross this ^ (theV1 ^ theV2) as a new vector; this is unchanged.
   Standard_NODISCARD gp_Vec CrossCrossed(const gp_Vec& theV1, const gp_Vec& theV2) const
   {
     gp_Vec aProd = *this;
@@ -201,11 +201,11 @@ public:
     return aProd;
   }
 
-  //! The scalar product.
+  //! Sum of coordinate-wise products, |this| |theOther| cos(angle); no normalization.
   Standard_Real Dot(const gp_Vec& theOther) const { return myXYZ.Dot(theOther.myXYZ); }
   Standard_Real operator*(const gp_Vec& theOther) const { return Dot(theOther); }
 
-  //! this . (theV1 ^ theV2).
+  //! Mixed (box) product: this dotted with theV1 ^ theV2, the signed volume they span.
   Standard_Real DotCross(const gp_Vec& theV1, const gp_Vec& theV2) const
   {
     return myXYZ.DotCross(theV1.myXYZ, theV2.myXYZ);
@@ -234,40 +234,40 @@ public:
   }
   Standard_NODISCARD gp_Vec operator-() const { return Reversed(); }
 
-  //! this = theA1 * theV1 + theA2 * theV2 + theA3 * theV3 + theV4.
+  //! Overwrites this with a weighted sum of three vectors, theV4 added unweighted.
   void SetLinearForm(const Standard_Real theA1, const gp_Vec& theV1, const Standard_Real theA2, const gp_Vec& theV2,
                      const Standard_Real theA3, const gp_Vec& theV3, const gp_Vec& theV4)
   {
     myXYZ.SetLinearForm(theA1, theV1.myXYZ, theA2, theV2.myXYZ, theA3, theV3.myXYZ, theV4.myXYZ);
   }
 
-  //! this = theA1 * theV1 + theA2 * theV2 + theA3 * theV3.
+  //! Overwrites this with the three-term weighted sum (weights theA1..theA3 on theV1..theV3).
   void SetLinearForm(const Standard_Real theA1, const gp_Vec& theV1, const Standard_Real theA2, const gp_Vec& theV2,
                      const Standard_Real theA3, const gp_Vec& theV3)
   {
     myXYZ.SetLinearForm(theA1, theV1.myXYZ, theA2, theV2.myXYZ, theA3, theV3.myXYZ);
   }
 
-  //! this = theA1 * theV1 + theA2 * theV2 + theV3.
+  //! Overwrites this with two weighted vectors plus theV3 unweighted.
   void SetLinearForm(const Standard_Real theA1, const gp_Vec& theV1, const Standard_Real theA2, const gp_Vec& theV2,
                      const gp_Vec& theV3)
   {
     myXYZ.SetLinearForm(theA1, theV1.myXYZ, theA2, theV2.myXYZ, theV3.myXYZ);
   }
 
-  //! this = theA1 * theV1 + theA2 * theV2.
+  //! Overwrites this with the two-term weighted sum (weights theA1, theA2).
   void SetLinearForm(const Standard_Real theA1, const gp_Vec& theV1, const Standard_Real theA2, const gp_Vec& theV2)
   {
     myXYZ.SetLinearForm(theA1, theV1.myXYZ, theA2, theV2.myXYZ);
   }
 
-  //! this = theA1 * theV1 + theV2.
+  //! Overwrites this with theV1 scaled by theA1, offset by theV2.
   void SetLinearForm(const Standard_Real theA1, const gp_Vec& theV1, const gp_Vec& theV2)
   {
     myXYZ.SetLinearForm(theA1, theV1.myXYZ, theV2.myXYZ);
   }
 
-  //! this = theV1 + theV2.
+  //! Overwrites this with the plain sum of theV1 and theV2.
   void SetLinearForm(const gp_Vec& theV1, const gp_Vec& theV2) { myXYZ.SetLinearForm(theV1.myXYZ, theV2.myXYZ); }
 
   //! Reflects this through the line along theV (unchanged when |theV| <= Resolution or NaN).
@@ -299,7 +299,7 @@ public:
     return aTurned;
   }
 
-  //! Multiplies every coordinate by theS.
+  //! Stretches this by the factor theS (negative flips it, 0 nulls it).
   void Scale(const Standard_Real theS) { myXYZ.Multiply(theS); }
 
   //! A copy multiplied by theS.

@@ -6,11 +6,11 @@
 #include "Standard_DomainError.hxx"
 
 //! Throws gp_VectorWithNullMagnitude when CONDITION holds, unless No_Exception or No_gp_VectorWithNullMagnitude is defined.
-#if !defined No_Exception && !defined No_gp_VectorWithNullMagnitude
+#if defined(No_Exception) || defined(No_gp_VectorWithNullMagnitude)
+  #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)
+#else
   #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE) \
     if (CONDITION) throw gp_VectorWithNullMagnitude(MESSAGE);
-#else
-  #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN
