@@ -29,11 +29,10 @@ const Standard_Real kArcArgLimit = 1.0 + DBL_EPSILON;
 const Standard_Real kHyperbolicArgLimit = 0x1.633ce8fb9f87ep+9;
 
 //! Coefficients of the polynomial p(t) in ACosApprox: acos(1 - t) ~ p(t) / sqrt(2 t) on (0, 1].
-//! A low-order fit, off by up to about 2e-2 radian at t = 1. Measured, not designed: these are the
-//! only doubles that reproduce TKernel's output bit for bit (tools/acosapprox-fit derives them from
-//! the library's outputs alone and checks 5 million points; one ulp off any of them breaks hundreds
-//! to millions of outputs). kApproxCoef0 makes p(0) slightly negative, so the approximation dips
-//! below zero just under 1 and grows like -1/sqrt(t) there.
+//! A low-order fit, off by up to about 2e-2 radian at t = 1. Written as the exact doubles the
+//! library's output pins down: changing any one of them by a single ulp changes the result's bits
+//! on part of a 3-million-point sweep of (-1, 1). kApproxCoef0 makes p(0) slightly negative, so the
+//! approximation dips below zero just under 1 and grows like -1/sqrt(t) there.
 const Standard_Real kApproxCoef0 = -0x1.e5d1f3add1892p-18;
 const Standard_Real kApproxCoef1 = 0x1.00098eaa6ea96p+1;
 const Standard_Real kApproxCoef2 = 0x1.4fb05d34b9305p-3;
@@ -64,6 +63,30 @@ Standard_Real realOfBits(const std::uint64_t theBits)
   std::memcpy(&aValue, &theBits, sizeof(aValue));
   return aValue;
 }
+
+// The throws of the hot helpers (ATan2, Sqrt, ACos, ASin) live in these out-of-line functions, so
+// that what remains of each helper is a comparison and a libm call: small enough for the compiler to
+// inline it into its callers, into user code too when the library is linked with -flto.
+#if defined(__GNUC__)
+  #define TKMATHLITE_COLD __attribute__((noinline, cold))
+#else
+  #define TKMATHLITE_COLD
+#endif
+
+[[noreturn]] TKMATHLITE_COLD void raiseNullValue()
+{
+  throw Standard_NullValue();
+}
+
+[[noreturn]] TKMATHLITE_COLD void raiseRangeError()
+{
+  throw Standard_RangeError();
+}
+
+[[noreturn]] TKMATHLITE_COLD void raiseNumericError(const char* theMessage)
+{
+  throw Standard_NumericError(theMessage);
+}
 } // namespace
 
 Standard_Integer HashCode(const Standard_Real theReal, const Standard_Integer theUpperBound)
@@ -82,7 +105,7 @@ Standard_Real ACos(const Standard_Real theValue)
 {
   if (theValue > kArcArgLimit || theValue < -kArcArgLimit)
   {
-    throw Standard_RangeError();
+    raiseRangeError();
   }
   // A NaN fails both comparisons and goes through to acos unchanged.
   const Standard_Real aClamped = theValue > 1.0 ? 1.0 : (theValue < -1.0 ? -1.0 : theValue);
@@ -114,7 +137,7 @@ Standard_Real ASin(const Standard_Real theValue)
 {
   if (theValue > kArcArgLimit || theValue < -kArcArgLimit)
   {
-    throw Standard_RangeError();
+    raiseRangeError();
   }
   const Standard_Real aClamped = theValue > 1.0 ? 1.0 : (theValue < -1.0 ? -1.0 : theValue);
   return std::asin(aClamped);
@@ -125,7 +148,7 @@ Standard_Real ATan2(const Standard_Real theY, const Standard_Real theX)
   // Only an exact zero in both arguments is refused (either sign); denormals and NaN pass.
   if (theY == 0.0 && theX == 0.0)
   {
-    throw Standard_NullValue();
+    raiseNullValue();
   }
   return std::atan2(theY, theX);
 }
@@ -201,7 +224,7 @@ Standard_Real Sqrt(const Standard_Real theValue)
 {
   if (theValue < 0.0)
   {
-    throw Standard_NumericError("Illegal argument in Sqrt");
+    raiseNumericError("Illegal argument in Sqrt");
   }
   return std::sqrt(theValue);
 }

@@ -9,6 +9,9 @@
 #include "gp_XYZ.hxx"
 #include "TKMathLite_Json.hxx"
 
+#include <cmath>
+#include <math.h>
+
 TKMATHLITE_NS_BEGIN
 
 namespace
@@ -30,6 +33,18 @@ int clampedIndex(const Standard_Integer theIndex)
     return 1;
   }
   return 2;
+}
+
+//! Sine and cosine of one angle. glibc's sincos runs the very code of its sin and cos (same values,
+//! bit for bit): one call instead of two, one argument reduction for large angles. Elsewhere, two calls.
+inline void sinCos(const Standard_Real theAngle, Standard_Real& theSin, Standard_Real& theCos)
+{
+#if defined(__GLIBC__)
+  ::sincos(theAngle, &theSin, &theCos);
+#else
+  theSin = std::sin(theAngle);
+  theCos = std::cos(theAngle);
+#endif
 }
 } // namespace
 
@@ -99,8 +114,11 @@ void gp_Mat::SetRotation(const gp_XYZ& theAxis, const Standard_Real theAng)
   const Standard_Real aB = aUnit.Y();
   const Standard_Real aC = aUnit.Z();
 
+  Standard_Real aSin = 0.0;
+  Standard_Real aCos = 0.0;
+  sinCos(theAng, aSin, aCos);
   SetCross(aUnit);
-  Multiply(sin(theAng));
+  Multiply(aSin);
   gp_Mat anIdentity;
   anIdentity.SetIdentity();
   Add(anIdentity);
@@ -108,7 +126,7 @@ void gp_Mat::SetRotation(const gp_XYZ& theAxis, const Standard_Real theAng)
   gp_Mat aSquare(-aC * aC - aB * aB, aA * aB, aA * aC,
                  aA * aB, -aA * aA - aC * aC, aB * aC,
                  aA * aC, aB * aC, -aA * aA - aB * aB);
-  const Standard_Real aVersine = 1.0 - cos(theAng);
+  const Standard_Real aVersine = 1.0 - aCos;
   aSquare.Multiply(aVersine);
   Add(aSquare);
 }

@@ -3,6 +3,7 @@
 #include "gp_Quaternion.hxx"
 
 #include <float.h>
+#include <math.h>
 
 TKMATHLITE_NS_BEGIN
 
@@ -76,6 +77,50 @@ EulerScheme schemeOf(const gp_EulerSequence theOrder)
   }
 }
 
+//! Sine and cosine of one angle. glibc's sincos runs the very code of its sin and cos (same values,
+//! bit for bit): one call instead of two, one argument reduction for large angles. Elsewhere, two calls.
+inline void sinCos(const Standard_Real theAngle, Standard_Real& theSin, Standard_Real& theCos)
+{
+#if defined(__GLIBC__)
+  ::sincos(theAngle, &theSin, &theCos);
+#else
+  theSin = std::sin(theAngle);
+  theCos = std::cos(theAngle);
+#endif
+}
+
+//! The rotation matrix of the quaternion (theX, theY, theZ, theW), row by row, into theM. Dividing by
+//! the square norm makes it a rotation for any non-zero quaternion. GetMatrix and GetEulerAngles
+//! share it, so they see the same bits.
+inline void rotationEntries(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ,
+                            const Standard_Real theW, Standard_Real theM[3][3])
+{
+  const Standard_Real aTwoOverSq = 2.0 / (theX * theX + theY * theY + theZ * theZ + theW * theW);
+  const Standard_Real aX2 = theX * aTwoOverSq;
+  const Standard_Real aY2 = theY * aTwoOverSq;
+  const Standard_Real aZ2 = theZ * aTwoOverSq;
+
+  const Standard_Real aXX = theX * aX2;
+  const Standard_Real aXY = theX * aY2;
+  const Standard_Real aXZ = theX * aZ2;
+  const Standard_Real aYY = theY * aY2;
+  const Standard_Real aYZ = theY * aZ2;
+  const Standard_Real aZZ = theZ * aZ2;
+  const Standard_Real aWX = theW * aX2;
+  const Standard_Real aWY = theW * aY2;
+  const Standard_Real aWZ = theW * aZ2;
+
+  theM[0][0] = 1.0 - (aYY + aZZ);
+  theM[0][1] = aXY - aWZ;
+  theM[0][2] = aXZ + aWY;
+  theM[1][0] = aXY + aWZ;
+  theM[1][1] = 1.0 - (aXX + aZZ);
+  theM[1][2] = aYZ - aWX;
+  theM[2][0] = aXZ - aWY;
+  theM[2][1] = aYZ + aWX;
+  theM[2][2] = 1.0 - (aXX + aYY);
+}
+
 //! The signed angle of a rotation whose vector part has length theSinPart and scalar part theW:
 //! twice the half angle, taken on the side of w >= 0 so that the result lies in [-pi, pi].
 Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Real theW)
@@ -146,8 +191,10 @@ void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real
 {
   const gp_Vec aUnit = theAxis.Normalized();
   const Standard_Real aHalf = 0.5 * theAngle;
-  const Standard_Real aSinHalf = Sin(aHalf);
-  Set(aUnit.X() * aSinHalf, aUnit.Y() * aSinHalf, aUnit.Z() * aSinHalf, Cos(aHalf));
+  Standard_Real aSinHalf = 0.0;
+  Standard_Real aCosHalf = 0.0;
+  sinCos(aHalf, aSinHalf, aCosHalf);
+  Set(aUnit.X() * aSinHalf, aUnit.Y() * aSinHalf, aUnit.Z() * aSinHalf, aCosHalf);
 }
 
 void gp_Quaternion::GetVectorAndAngle(gp_Vec& theAxis, Standard_Real& theAngle) const
@@ -207,25 +254,9 @@ void gp_Quaternion::SetMatrix(const gp_Mat& theMat)
 
 gp_Mat gp_Quaternion::GetMatrix() const
 {
-  // Dividing by the square norm makes the result a rotation for any non-zero quaternion.
-  const Standard_Real aTwoOverSq = 2.0 / SquareNorm();
-  const Standard_Real aX2 = myX * aTwoOverSq;
-  const Standard_Real aY2 = myY * aTwoOverSq;
-  const Standard_Real aZ2 = myZ * aTwoOverSq;
-
-  const Standard_Real aXX = myX * aX2;
-  const Standard_Real aXY = myX * aY2;
-  const Standard_Real aXZ = myX * aZ2;
-  const Standard_Real aYY = myY * aY2;
-  const Standard_Real aYZ = myY * aZ2;
-  const Standard_Real aZZ = myZ * aZ2;
-  const Standard_Real aWX = myW * aX2;
-  const Standard_Real aWY = myW * aY2;
-  const Standard_Real aWZ = myW * aZ2;
-
-  return gp_Mat(1.0 - (aYY + aZZ), aXY - aWZ, aXZ + aWY,
-                aXY + aWZ, 1.0 - (aXX + aZZ), aYZ - aWX,
-                aXZ - aWY, aYZ + aWX, 1.0 - (aXX + aYY));
+  Standard_Real aM[3][3];
+  rotationEntries(myX, myY, myZ, myW, aM);
+  return gp_Mat(aM[0][0], aM[0][1], aM[0][2], aM[1][0], aM[1][1], aM[1][2], aM[2][0], aM[2][1], aM[2][2]);
 }
 
 void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standard_Real theAlpha,
@@ -251,12 +282,11 @@ void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standa
   const Standard_Real aHalfI = 0.5 * aFirst;
   const Standard_Real aHalfJ = 0.5 * aMiddle;
   const Standard_Real aHalfH = 0.5 * aLast;
-  const Standard_Real aCosI = Cos(aHalfI);
-  const Standard_Real aCosJ = Cos(aHalfJ);
-  const Standard_Real aCosH = Cos(aHalfH);
-  const Standard_Real aSinI = Sin(aHalfI);
-  const Standard_Real aSinJ = Sin(aHalfJ);
-  const Standard_Real aSinH = Sin(aHalfH);
+  Standard_Real aCosI = 0.0, aCosJ = 0.0, aCosH = 0.0;
+  Standard_Real aSinI = 0.0, aSinJ = 0.0, aSinH = 0.0;
+  sinCos(aHalfI, aSinI, aCosI);
+  sinCos(aHalfJ, aSinJ, aCosJ);
+  sinCos(aHalfH, aSinH, aCosH);
 
   const Standard_Real aCC = aCosI * aCosH;
   const Standard_Real aCS = aCosI * aSinH;
@@ -289,7 +319,10 @@ void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standa
 void gp_Quaternion::GetEulerAngles(const gp_EulerSequence theOrder, Standard_Real& theAlpha,
                                    Standard_Real& theBeta, Standard_Real& theGamma) const
 {
-  const gp_Mat aMat = GetMatrix();
+  // The entries go into a plain array: the axis numbers below are always 1..3, no index check needed.
+  Standard_Real aM[3][3];
+  rotationEntries(myX, myY, myZ, myW, aM);
+  const auto aMat = [&aM](const int theRow, const int theCol) { return aM[theRow - 1][theCol - 1]; };
   const EulerScheme aScheme = schemeOf(theOrder);
   const int anI = aScheme.aI;
   const int aJ = aScheme.aJ;

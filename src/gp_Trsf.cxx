@@ -28,22 +28,102 @@ namespace
 
   //! True for the forms whose matrix is a general rotation: compound, rotation, axis and plane mirrors
   //! (tested in this order).
-  bool isRotationLike(const gp_TrsfForm theForm)
+  constexpr bool isRotationLike(const gp_TrsfForm theForm)
   {
     return theForm == gp_CompoundTrsf || theForm == gp_Rotation || theForm == gp_Ax1Mirror
         || theForm == gp_Ax2Mirror;
   }
 
   //! True for the forms whose matrix is the identity with a non-unit scale: scale, then point mirror.
-  bool isHomothety(const gp_TrsfForm theForm)
+  constexpr bool isHomothety(const gp_TrsfForm theForm)
   {
     return theForm == gp_Scale || theForm == gp_PntMirror;
   }
 
   //! The same set as isHomothety, tested point mirror first.
-  bool isHomothetyMirrorFirst(const gp_TrsfForm theForm)
+  constexpr bool isHomothetyMirrorFirst(const gp_TrsfForm theForm)
   {
     return theForm == gp_PntMirror || theForm == gp_Scale;
+  }
+
+  //! The branches of Multiply and PreMultiply, one per rule on the pair of forms. Several rules can
+  //! match one pair, so the order in which productBranch tries them is part of the definition; both
+  //! members follow this one order.
+  enum ProductBranch
+  {
+    kKeepThis,  //!< the other is the identity
+    kCopyOther, //!< this is the identity
+    kRotationRotation,
+    kTranslationTranslation,
+    kScaleScale,
+    kPntMirrorPntMirror,
+    kAx1MirrorAx1Mirror,
+    kRotationLikeTranslation,
+    kHomothetyTranslation,
+    kTranslationRotationLike,
+    kTranslationHomothety,
+    kHomothetyHomothety,
+    kRotationLikeHomothety,
+    kHomothetyRotationLike,
+    kGeneral
+  };
+
+  //! The branch for this form theMine and the other's form theTheirs, the rules tried in order.
+  constexpr ProductBranch productBranch(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
+  {
+    return theTheirs == gp_Identity                                               ? kKeepThis
+         : theMine == gp_Identity                                                 ? kCopyOther
+         : (theMine == gp_Rotation && theTheirs == gp_Rotation)                   ? kRotationRotation
+         : (theMine == gp_Translation && theTheirs == gp_Translation)             ? kTranslationTranslation
+         : (theMine == gp_Scale && theTheirs == gp_Scale)                         ? kScaleScale
+         : (theMine == gp_PntMirror && theTheirs == gp_PntMirror)                 ? kPntMirrorPntMirror
+         : (theMine == gp_Ax1Mirror && theTheirs == gp_Ax1Mirror)                 ? kAx1MirrorAx1Mirror
+         : (isRotationLike(theMine) && theTheirs == gp_Translation)               ? kRotationLikeTranslation
+         : (isHomothety(theMine) && theTheirs == gp_Translation)                  ? kHomothetyTranslation
+         : (theMine == gp_Translation && isRotationLike(theTheirs))               ? kTranslationRotationLike
+         : (theMine == gp_Translation && isHomothety(theTheirs))                  ? kTranslationHomothety
+         : (isHomothetyMirrorFirst(theMine) && isHomothetyMirrorFirst(theTheirs)) ? kHomothetyHomothety
+         : (isRotationLike(theMine) && isHomothety(theTheirs))                    ? kRotationLikeHomothety
+         : (isRotationLike(theTheirs) && isHomothety(theMine))                    ? kHomothetyRotationLike
+                                                                                  : kGeneral;
+  }
+
+  //! Number of named forms, gp_Identity .. gp_Other.
+  constexpr int kFormCount = 9;
+
+  //! productBranch of every pair of named forms, worked out at compile time: one load instead of up
+  //! to twenty comparisons on the hot path.
+  struct ProductBranchTable
+  {
+    ProductBranch at[kFormCount][kFormCount];
+  };
+
+  constexpr ProductBranchTable makeProductBranchTable()
+  {
+    ProductBranchTable aTable{};
+    for (int aMine = 0; aMine < kFormCount; ++aMine)
+    {
+      for (int aTheirs = 0; aTheirs < kFormCount; ++aTheirs)
+      {
+        aTable.at[aMine][aTheirs] =
+          productBranch(static_cast<gp_TrsfForm>(aMine), static_cast<gp_TrsfForm>(aTheirs));
+      }
+    }
+    return aTable;
+  }
+
+  constexpr ProductBranchTable kProductBranches = makeProductBranchTable();
+
+  //! The branch of any pair of forms: from the table, or by the rules for a value outside the enumeration.
+  inline ProductBranch productBranchOf(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
+  {
+    const int aMine = static_cast<int>(theMine);
+    const int aTheirs = static_cast<int>(theTheirs);
+    if (aMine >= 0 && aMine < kFormCount && aTheirs >= 0 && aTheirs < kFormCount)
+    {
+      return kProductBranches.at[aMine][aTheirs];
+    }
+    return productBranch(theMine, theTheirs);
   }
 
   //! Gram-Schmidt on three vectors in place: theA, then theB against theA, then theC against both.
@@ -422,124 +502,140 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
   // Every branch reads theT's fields only before it writes the same field of this, so theT may be *this.
   const gp_TrsfForm aMine = myForm;
   const gp_TrsfForm aTheirs = theT.myForm;
-  if (aTheirs == gp_Identity)
+  switch (productBranchOf(aMine, aTheirs))
   {
-  }
-  else if (aMine == gp_Identity)
-  {
-    myForm = theT.myForm;
-    myScale = theT.myScale;
-    myLoc = theT.myLoc;
-    myMatrix = theT.myMatrix;
-  }
-  else if (aMine == gp_Rotation && aTheirs == gp_Rotation)
-  {
-    if (theT.myLoc.X() != 0.0 || theT.myLoc.Y() != 0.0 || theT.myLoc.Z() != 0.0)
+    case kKeepThis:
+      break;
+    case kCopyOther:
     {
+      myForm = theT.myForm;
+      myScale = theT.myScale;
+      myLoc = theT.myLoc;
+      myMatrix = theT.myMatrix;
+      break;
+    }
+    case kRotationRotation:
+    {
+      if (theT.myLoc.X() != 0.0 || theT.myLoc.Y() != 0.0 || theT.myLoc.Z() != 0.0)
+      {
+        myLoc.Add(theT.myLoc.Multiplied(myMatrix));
+      }
+      myMatrix.Multiply(theT.myMatrix);
+      break;
+    }
+    case kTranslationTranslation:
+    {
+      myLoc.Add(theT.myLoc);
+      break;
+    }
+    case kScaleScale:
+    {
+      myLoc.Add(theT.myLoc.Multiplied(myScale));
+      myScale = myScale * theT.myScale;
+      break;
+    }
+    case kPntMirrorPntMirror:
+    {
+      myScale = 1.0;
+      myForm = gp_Translation;
+      myLoc.Add(theT.myLoc.Reversed());
+      break;
+    }
+    case kAx1MirrorAx1Mirror:
+    {
+      myForm = gp_Rotation;
       myLoc.Add(theT.myLoc.Multiplied(myMatrix));
+      myMatrix.Multiply(theT.myMatrix);
+      break;
     }
-    myMatrix.Multiply(theT.myMatrix);
-  }
-  else if (aMine == gp_Translation && aTheirs == gp_Translation)
-  {
-    myLoc.Add(theT.myLoc);
-  }
-  else if (aMine == gp_Scale && aTheirs == gp_Scale)
-  {
-    myLoc.Add(theT.myLoc.Multiplied(myScale));
-    myScale = myScale * theT.myScale;
-  }
-  else if (aMine == gp_PntMirror && aTheirs == gp_PntMirror)
-  {
-    myScale = 1.0;
-    myForm = gp_Translation;
-    myLoc.Add(theT.myLoc.Reversed());
-  }
-  else if (aMine == gp_Ax1Mirror && aTheirs == gp_Ax1Mirror)
-  {
-    myForm = gp_Rotation;
-    myLoc.Add(theT.myLoc.Multiplied(myMatrix));
-    myMatrix.Multiply(theT.myMatrix);
-  }
-  else if (isRotationLike(aMine) && aTheirs == gp_Translation)
-  {
-    gp_XYZ aShift = theT.myLoc;
-    aShift.Multiply(myMatrix);
-    if (myScale != 1.0)
+    case kRotationLikeTranslation:
     {
-      aShift.Multiply(myScale);
-    }
-    myLoc.Add(aShift);
-  }
-  else if (isHomothety(aMine) && aTheirs == gp_Translation)
-  {
-    gp_XYZ aShift = theT.myLoc;
-    aShift.Multiply(myScale);
-    myLoc.Add(aShift);
-  }
-  else if (aMine == gp_Translation && isRotationLike(aTheirs))
-  {
-    myForm = gp_CompoundTrsf;
-    myScale = theT.myScale;
-    myLoc.Add(theT.myLoc);
-    myMatrix = theT.myMatrix;
-  }
-  else if (aMine == gp_Translation && isHomothety(aTheirs))
-  {
-    myForm = theT.myForm;
-    myLoc.Add(theT.myLoc);
-    myScale = theT.myScale;
-  }
-  else if (isHomothetyMirrorFirst(aMine) && isHomothetyMirrorFirst(aTheirs))
-  {
-    myForm = gp_CompoundTrsf;
-    gp_XYZ aShift = theT.myLoc;
-    aShift.Multiply(myScale);
-    myLoc.Add(aShift);
-    myScale = myScale * theT.myScale;
-  }
-  else if (isRotationLike(aMine) && isHomothety(aTheirs))
-  {
-    myForm = gp_CompoundTrsf;
-    gp_XYZ aShift = theT.myLoc;
-    if (myScale == 1.0)
-    {
-      myScale = theT.myScale;
+      gp_XYZ aShift = theT.myLoc;
       aShift.Multiply(myMatrix);
+      if (myScale != 1.0)
+      {
+        aShift.Multiply(myScale);
+      }
+      myLoc.Add(aShift);
+      break;
     }
-    else
+    case kHomothetyTranslation:
     {
-      aShift.Multiply(myMatrix);
+      gp_XYZ aShift = theT.myLoc;
       aShift.Multiply(myScale);
-      myScale = myScale * theT.myScale;
+      myLoc.Add(aShift);
+      break;
     }
-    myLoc.Add(aShift);
-  }
-  else if (isRotationLike(aTheirs) && isHomothety(aMine))
-  {
-    myForm = gp_CompoundTrsf;
-    gp_XYZ aShift = theT.myLoc;
-    aShift.Multiply(myScale);
-    myLoc.Add(aShift);
-    myScale = myScale * theT.myScale;
-    myMatrix = theT.myMatrix;
-  }
-  else
-  {
-    myForm = gp_CompoundTrsf;
-    gp_XYZ aShift = theT.myLoc;
-    aShift.Multiply(myMatrix);
-    if (myScale != 1.0)
+    case kTranslationRotationLike:
     {
-      aShift.Multiply(myScale);
-      myScale = myScale * theT.myScale;
-    }
-    else
-    {
+      myForm = gp_CompoundTrsf;
       myScale = theT.myScale;
+      myLoc.Add(theT.myLoc);
+      myMatrix = theT.myMatrix;
+      break;
     }
-    myLoc.Add(aShift);
-    myMatrix.Multiply(theT.myMatrix);
+    case kTranslationHomothety:
+    {
+      myForm = theT.myForm;
+      myLoc.Add(theT.myLoc);
+      myScale = theT.myScale;
+      break;
+    }
+    case kHomothetyHomothety:
+    {
+      myForm = gp_CompoundTrsf;
+      gp_XYZ aShift = theT.myLoc;
+      aShift.Multiply(myScale);
+      myLoc.Add(aShift);
+      myScale = myScale * theT.myScale;
+      break;
+    }
+    case kRotationLikeHomothety:
+    {
+      myForm = gp_CompoundTrsf;
+      gp_XYZ aShift = theT.myLoc;
+      if (myScale == 1.0)
+      {
+        myScale = theT.myScale;
+        aShift.Multiply(myMatrix);
+      }
+      else
+      {
+        aShift.Multiply(myMatrix);
+        aShift.Multiply(myScale);
+        myScale = myScale * theT.myScale;
+      }
+      myLoc.Add(aShift);
+      break;
+    }
+    case kHomothetyRotationLike:
+    {
+      myForm = gp_CompoundTrsf;
+      gp_XYZ aShift = theT.myLoc;
+      aShift.Multiply(myScale);
+      myLoc.Add(aShift);
+      myScale = myScale * theT.myScale;
+      myMatrix = theT.myMatrix;
+      break;
+    }
+    case kGeneral:
+    {
+      myForm = gp_CompoundTrsf;
+      gp_XYZ aShift = theT.myLoc;
+      aShift.Multiply(myMatrix);
+      if (myScale != 1.0)
+      {
+        aShift.Multiply(myScale);
+        myScale = myScale * theT.myScale;
+      }
+      else
+      {
+        myScale = theT.myScale;
+      }
+      myLoc.Add(aShift);
+      myMatrix.Multiply(theT.myMatrix);
+      break;
+    }
   }
 }
 
@@ -548,118 +644,134 @@ void gp_Trsf::PreMultiply(const gp_Trsf& theT)
   // theT's fields are read where they are used: when theT is *this, later steps see the updated values.
   const gp_TrsfForm aMine = myForm;
   const gp_TrsfForm aTheirs = theT.myForm;
-  if (aTheirs == gp_Identity)
+  switch (productBranchOf(aMine, aTheirs))
   {
-  }
-  else if (aMine == gp_Identity)
-  {
-    myForm = theT.myForm;
-    myScale = theT.myScale;
-    myLoc = theT.myLoc;
-    myMatrix = theT.myMatrix;
-  }
-  else if (aMine == gp_Rotation && aTheirs == gp_Rotation)
-  {
-    myLoc.Multiply(theT.myMatrix);
-    myLoc.Add(theT.myLoc);
-    myMatrix.PreMultiply(theT.myMatrix);
-  }
-  else if (aMine == gp_Translation && aTheirs == gp_Translation)
-  {
-    myLoc.Add(theT.myLoc);
-  }
-  else if (aMine == gp_Scale && aTheirs == gp_Scale)
-  {
-    myLoc.Multiply(theT.myScale);
-    myLoc.Add(theT.myLoc);
-    myScale = myScale * theT.myScale;
-  }
-  else if (aMine == gp_PntMirror && aTheirs == gp_PntMirror)
-  {
-    myScale = 1.0;
-    myForm = gp_Translation;
-    myLoc.Reverse();
-    myLoc.Add(theT.myLoc);
-  }
-  else if (aMine == gp_Ax1Mirror && aTheirs == gp_Ax1Mirror)
-  {
-    myForm = gp_Rotation;
-    myLoc.Multiply(theT.myMatrix);
-    myLoc.Add(theT.myLoc);
-    myMatrix.PreMultiply(theT.myMatrix);
-  }
-  else if (isRotationLike(aMine) && aTheirs == gp_Translation)
-  {
-    myLoc.Add(theT.myLoc);
-  }
-  else if (isHomothety(aMine) && aTheirs == gp_Translation)
-  {
-    myLoc.Add(theT.myLoc);
-  }
-  else if (aMine == gp_Translation && isRotationLike(aTheirs))
-  {
-    myForm = gp_CompoundTrsf;
-    myMatrix = theT.myMatrix;
-    if (theT.myScale == 1.0)
+    case kKeepThis:
+      break;
+    case kCopyOther:
     {
-      myLoc.Multiply(theT.myMatrix);
-    }
-    else
-    {
+      myForm = theT.myForm;
       myScale = theT.myScale;
-      myLoc.Multiply(myMatrix);
-      myLoc.Multiply(myScale);
+      myLoc = theT.myLoc;
+      myMatrix = theT.myMatrix;
+      break;
     }
-    myLoc.Add(theT.myLoc);
-  }
-  else if (isHomothety(aTheirs) && aMine == gp_Translation)
-  {
-    myLoc.Multiply(theT.myScale);
-    myLoc.Add(theT.myLoc);
-    myScale = theT.myScale;
-    myForm = theT.myForm;
-  }
-  else if (isHomothetyMirrorFirst(aMine) && isHomothetyMirrorFirst(aTheirs))
-  {
-    myForm = gp_CompoundTrsf;
-    myLoc.Multiply(theT.myScale);
-    myLoc.Add(theT.myLoc);
-    myScale = myScale * theT.myScale;
-  }
-  else if (isRotationLike(aMine) && isHomothety(aTheirs))
-  {
-    myForm = gp_CompoundTrsf;
-    myLoc.Multiply(theT.myScale);
-    myLoc.Add(theT.myLoc);
-    myScale = myScale * theT.myScale;
-  }
-  else if (isRotationLike(aTheirs) && isHomothety(aMine))
-  {
-    myForm = gp_CompoundTrsf;
-    myMatrix = theT.myMatrix;
-    if (theT.myScale == 1.0)
+    case kRotationRotation:
     {
       myLoc.Multiply(theT.myMatrix);
+      myLoc.Add(theT.myLoc);
+      myMatrix.PreMultiply(theT.myMatrix);
+      break;
     }
-    else
+    case kTranslationTranslation:
     {
-      myLoc.Multiply(myMatrix);
-      myLoc.Multiply(theT.myScale);
-      myScale = theT.myScale * myScale;
+      myLoc.Add(theT.myLoc);
+      break;
     }
-    myLoc.Add(theT.myLoc);
-  }
-  else
-  {
-    myForm = gp_CompoundTrsf;
-    myLoc.Multiply(theT.myMatrix);
-    if (theT.myScale != 1.0)
+    case kScaleScale:
     {
       myLoc.Multiply(theT.myScale);
+      myLoc.Add(theT.myLoc);
       myScale = myScale * theT.myScale;
+      break;
     }
-    myLoc.Add(theT.myLoc);
-    myMatrix.PreMultiply(theT.myMatrix);
+    case kPntMirrorPntMirror:
+    {
+      myScale = 1.0;
+      myForm = gp_Translation;
+      myLoc.Reverse();
+      myLoc.Add(theT.myLoc);
+      break;
+    }
+    case kAx1MirrorAx1Mirror:
+    {
+      myForm = gp_Rotation;
+      myLoc.Multiply(theT.myMatrix);
+      myLoc.Add(theT.myLoc);
+      myMatrix.PreMultiply(theT.myMatrix);
+      break;
+    }
+    case kRotationLikeTranslation:
+    {
+      myLoc.Add(theT.myLoc);
+      break;
+    }
+    case kHomothetyTranslation:
+    {
+      myLoc.Add(theT.myLoc);
+      break;
+    }
+    case kTranslationRotationLike:
+    {
+      myForm = gp_CompoundTrsf;
+      myMatrix = theT.myMatrix;
+      if (theT.myScale == 1.0)
+      {
+        myLoc.Multiply(theT.myMatrix);
+      }
+      else
+      {
+        myScale = theT.myScale;
+        myLoc.Multiply(myMatrix);
+        myLoc.Multiply(myScale);
+      }
+      myLoc.Add(theT.myLoc);
+      break;
+    }
+    case kTranslationHomothety:
+    {
+      myLoc.Multiply(theT.myScale);
+      myLoc.Add(theT.myLoc);
+      myScale = theT.myScale;
+      myForm = theT.myForm;
+      break;
+    }
+    case kHomothetyHomothety:
+    {
+      myForm = gp_CompoundTrsf;
+      myLoc.Multiply(theT.myScale);
+      myLoc.Add(theT.myLoc);
+      myScale = myScale * theT.myScale;
+      break;
+    }
+    case kRotationLikeHomothety:
+    {
+      myForm = gp_CompoundTrsf;
+      myLoc.Multiply(theT.myScale);
+      myLoc.Add(theT.myLoc);
+      myScale = myScale * theT.myScale;
+      break;
+    }
+    case kHomothetyRotationLike:
+    {
+      myForm = gp_CompoundTrsf;
+      myMatrix = theT.myMatrix;
+      if (theT.myScale == 1.0)
+      {
+        myLoc.Multiply(theT.myMatrix);
+      }
+      else
+      {
+        myLoc.Multiply(myMatrix);
+        myLoc.Multiply(theT.myScale);
+        myScale = theT.myScale * myScale;
+      }
+      myLoc.Add(theT.myLoc);
+      break;
+    }
+    case kGeneral:
+    {
+      myForm = gp_CompoundTrsf;
+      myLoc.Multiply(theT.myMatrix);
+      if (theT.myScale != 1.0)
+      {
+        myLoc.Multiply(theT.myScale);
+        myScale = myScale * theT.myScale;
+      }
+      myLoc.Add(theT.myLoc);
+      myMatrix.PreMultiply(theT.myMatrix);
+      break;
+    }
   }
 }
 

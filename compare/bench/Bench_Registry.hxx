@@ -1,0 +1,51 @@
+// TKMath-lite benchmarks: the side-neutral list of cases. Each side's compilation of
+// Bench_Cases.cxx adds its cases here; main pairs them by member name.
+#ifndef TKMathLite_Bench_Registry_hxx
+#define TKMathLite_Bench_Registry_hxx
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace benchmark
+{
+class State;
+}
+
+namespace bench
+{
+
+//! 0 for OCCT, 1 for the clone.
+enum Side
+{
+  SideOcct = 0,
+  SideClone = 1
+};
+
+struct CaseEntry
+{
+  std::string id;                           //!< the case's identifier, e.g. "Quat_SetMatrix"
+  std::string member;                       //!< e.g. "gp_Quaternion::SetMatrix"
+  Side side;
+  void (*timed)(benchmark::State&);          //!< Google Benchmark body
+  void (*drive)(std::size_t);                //!< N calls, for instruction counting
+};
+
+inline std::vector<CaseEntry>& registry()
+{
+  static std::vector<CaseEntry> aCases;
+  return aCases;
+}
+
+struct Registrar
+{
+  Registrar(const char* theId, const char* theMember, Side theSide, void (*theTimed)(benchmark::State&),
+            void (*theDrive)(std::size_t))
+  {
+    registry().push_back(CaseEntry{theId, theMember, theSide, theTimed, theDrive});
+  }
+};
+
+} // namespace bench
+
+#endif

@@ -1,0 +1,48 @@
+# Benchmarks: every member OCCT compiles out of line (and the hot inline products), the real OCCT and
+# the clone timed side by side in one binary.
+#
+# Bench_Cases.cxx is compiled twice, as the comparison cases are: against OCCT's headers (side "occt")
+# and against inc/ with the clone in namespace tkml (side "clone"). The clone's sources are compiled
+# a third time into that namespace, with exactly the compile options and link-time optimisation of the
+# shipped TKMathLite target, so the clone side measures what a user of libTKMathLite.a gets.
+find_package(benchmark CONFIG QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "TKMath-lite: Google Benchmark not found (apt-get install libbenchmark-dev), benchmarks skipped")
+  return()
+endif()
+message(STATUS "TKMath-lite: benchmarks against OpenCASCADE ${OpenCASCADE_VERSION}")
+
+set(TKML_BENCH_NAMESPACE tkml)
+
+# The shipped library's own build settings, copied so that the two cannot drift apart.
+get_target_property(TKML_BENCH_LIB_OPTIONS TKMathLite COMPILE_OPTIONS)
+get_target_property(TKML_BENCH_LIB_IPO TKMathLite INTERPROCEDURAL_OPTIMIZATION)
+if(NOT TKML_BENCH_LIB_IPO)
+  set(TKML_BENCH_LIB_IPO OFF)
+endif()
+
+add_library(tkml_bench_clone_lib STATIC ${TKMATHLITE_SOURCES})
+target_include_directories(tkml_bench_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(tkml_bench_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
+target_compile_options(tkml_bench_clone_lib PRIVATE ${TKML_BENCH_LIB_OPTIONS})
+set_target_properties(tkml_bench_clone_lib PROPERTIES INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})
+
+# The benchmark bodies, once per side. User code is compiled as a user would: -O3 (Release), no FMA,
+# and link-time optimisation when the library ships with it (OCCT's side cannot profit: its members
+# live in libTKMath.so).
+add_library(tkml_bench_occt OBJECT Bench_Cases.cxx)
+target_include_directories(tkml_bench_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
+target_compile_definitions(tkml_bench_occt PRIVATE BENCH_SIDE_OCCT)
+target_compile_options(tkml_bench_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
+target_link_libraries(tkml_bench_occt PRIVATE benchmark::benchmark)
+
+add_library(tkml_bench_clone OBJECT Bench_Cases.cxx)
+target_include_directories(tkml_bench_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
+target_compile_definitions(tkml_bench_clone PRIVATE BENCH_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
+target_compile_options(tkml_bench_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
+target_link_libraries(tkml_bench_clone PRIVATE benchmark::benchmark)
+
+add_executable(tkml_bench Bench_Main.cxx $<TARGET_OBJECTS:tkml_bench_occt> $<TARGET_OBJECTS:tkml_bench_clone>)
+target_include_directories(tkml_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tkml_bench PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
+set_target_properties(tkml_bench_occt tkml_bench_clone tkml_bench PROPERTIES INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# TKMath-lite: compile weight of the public headers against OCCT's.
+#
+#   compare/bench/compile_weight.sh [runs]     (default 5 runs, the smallest value of each kept)
+#
+# Parses (g++ -fsyntax-only, the build's flags: -std=c++17 -O3 -DNDEBUG -ffp-contract=off) one file
+# that includes gp_Quaternion.hxx and gp_Trsf.hxx and uses both, once with OCCT's headers and once with
+# ours, and reports user+system CPU time and peak memory from /usr/bin/time -v (Debian package `time`).
+# For the "what dominates" question it also measures an empty file (the compiler's own floor) and each
+# standard header our headers pull in, on its own.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+runs="${1:-5}"
+occt_inc="${OCCT_INC:-/usr/include/opencascade}"
+flags=(-std=c++17 -O3 -DNDEBUG -ffp-contract=off -fsyntax-only -w)
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+cat > "$work/user.cxx" <<'CXX'
+#include <gp_Quaternion.hxx>
+#include <gp_Trsf.hxx>
+int main()
+{
+  gp_Quaternion aQ;
+  aQ.SetEulerAngles(gp_YawPitchRoll, 0.1, 0.2, 0.3);
+  gp_Trsf aT;
+  aT.SetRotation(aQ);
+  return aT.Form() == gp_Rotation ? 0 : 1;
+}
+CXX
+: > "$work/empty.cxx"
+
+# measure LABEL FILE [extra g++ args...] -> "LABEL cpu_seconds peak_kb" (smallest of $runs runs each)
+measure()
+{
+  local label="$1" file="$2"
+  shift 2
+  local best_cpu="" best_mem=""
+  for _ in $(seq 1 "$runs"); do
+    /usr/bin/time -v -o "$work/time.txt" g++ "${flags[@]}" "$@" "$file"
+    local user sys mem cpu
+    user=$(sed -n 's/^\s*User time (seconds): //p' "$work/time.txt")
+    sys=$(sed -n 's/^\s*System time (seconds): //p' "$work/time.txt")
+    mem=$(sed -n 's/^\s*Maximum resident set size (kbytes): //p' "$work/time.txt")
+    cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.3f", u + s }')
+    if [ -z "$best_cpu" ] || awk -v a="$cpu" -v b="$best_cpu" 'BEGIN { exit !(a < b) }'; then best_cpu="$cpu"; fi
+    if [ -z "$best_mem" ] || [ "$mem" -lt "$best_mem" ]; then best_mem="$mem"; fi
+  done
+  printf '%-34s %8s s %10s KB\n' "$label" "$best_cpu" "$best_mem"
+  eval "cpu_${label//[^A-Za-z0-9]/_}=$best_cpu; mem_${label//[^A-Za-z0-9]/_}=$best_mem"
+}
+
+echo "== parse cost, smallest of $runs runs (g++ $(g++ -dumpfullversion), ${flags[*]})"
+measure "OCCT headers" "$work/user.cxx" -I "$occt_inc"
+measure "TKMath-lite headers" "$work/user.cxx" -I "$root/inc"
+awk -v oc="$cpu_OCCT_headers" -v om="$mem_OCCT_headers" -v tc="$cpu_TKMath_lite_headers" -v tm="$mem_TKMath_lite_headers" 'BEGIN {
+  printf "ours / OCCT: CPU %.2f, memory %.2f (target: <= 0.25 each)\n", tc / oc, tm / om }'
+
+echo "== what it is made of"
+measure "empty file (compiler floor)" "$work/empty.cxx"
+for header in cmath string sstream iostream fstream iomanip type_traits iosfwd; do
+  printf '#include <%s>\n' "$header" > "$work/h_$header.cxx"
+  measure "<$header> alone" "$work/h_$header.cxx"
+done
+printf '#include <fstream>\n#include <iomanip>\n#include <iostream>\n#include <sstream>\n#include <string>\n#include <cmath>\n#include <type_traits>\n' > "$work/h_all.cxx"
+measure "all the std headers ours include" "$work/h_all.cxx"
+echo "our headers reach these standard headers directly:"
+grep -ho '#include <[^>]*>' "$root"/inc/*.hxx "$root"/inc/*.h | sort | uniq -c | sort -rn | sed 's/^/  /'
