@@ -4,6 +4,8 @@ project(TKMathLite VERSION 0.1.0 DESCRIPTION "OCCT 7.6.3 gp rotation math, bit f
 option(TKMATHLITE_BUILD_TESTS "Build the unit tests (GoogleTest)" ON)
 option(TKMATHLITE_BUILD_COMPARE "Build the comparison suite when OpenCASCADE is found" ON)
 option(TKMATHLITE_REQUIRE_COMPARE "Fail the configuration when the comparison suite cannot be built" OFF)
+option(TKMATHLITE_BUILD_FUZZ "Build the libFuzzer differential target compare/fuzz (needs clang++)" OFF)
+option(TKMATHLITE_BUILD_BENCH "Build the benchmarks against OpenCASCADE when Google Benchmark is found" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +19,22 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 # no fused multiply-add, whatever the target machine offers.
 set(TKMATHLITE_FP_FLAGS -ffp-contract=off)
 
+# Speed that leaves every result bit alone (the comparison suite checks): -O3 outside Debug builds, and
+# link-time optimisation, so that a user binary built with -flto inlines our out-of-line members.
+# Never -ffast-math; -ffp-contract=off stays. Not -fno-math-errno either: it gives the same values, but
+# GCC will not inline a function built with it into user code built without it, which costs more.
+option(TKMATHLITE_LTO "Build TKMathLite with link-time optimisation (fat objects)" ON)
+set(TKMATHLITE_SPEED_FLAGS $<$<NOT:$<CONFIG:Debug>>:-O3>)
+
+# ASan + UBSan for every target of the project (library, namespaced clone, unit tests, comparison suite):
+# the first report ends the program, so a run with no report is a clean run. OCCT's libraries stay as shipped.
+option(TKMATHLITE_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TKMATHLITE_SANITIZE)
+  set(TKMATHLITE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${TKMATHLITE_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 file(GLOB TKMATHLITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cxx)
 file(GLOB TKMATHLITE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inc/*.hxx ${CMAKE_CURRENT_SOURCE_DIR}/inc/*.h)
 
@@ -25,8 +43,18 @@ add_library(TKMathLite::TKMathLite ALIAS TKMathLite)
 target_include_directories(TKMathLite
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/inc> $<INSTALL_INTERFACE:include/tkmathlite>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(TKMathLite PRIVATE ${TKMATHLITE_FP_FLAGS} -Wall -Wextra)
+target_compile_options(TKMathLite PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS} -Wall -Wextra)
+if(TKMATHLITE_LTO)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT TKMATHLITE_LTO_SUPPORTED LANGUAGES CXX)
+  if(TKMATHLITE_LTO_SUPPORTED)
+    # Fat objects: a user link without -flto still finds ordinary machine code in the archive.
+    set_target_properties(TKMathLite PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+    target_compile_options(TKMathLite PRIVATE $<$<CXX_COMPILER_ID:GNU>:-ffat-lto-objects>)
+  endif()
+endif()
 set_target_properties(TKMathLite PROPERTIES OUTPUT_NAME TKMathLite)
+include(cmake/TKMathLiteInstall.cmake)
 
 include(CTest)
 
@@ -40,9 +68,17 @@ if(TKMATHLITE_BUILD_COMPARE)
   if(OpenCASCADE_FOUND)
     message(STATUS "TKMath-lite: comparison suite against OpenCASCADE ${OpenCASCADE_VERSION}")
     add_subdirectory(compare)
+    if(TKMATHLITE_BUILD_FUZZ)
+      add_subdirectory(compare/fuzz)
+    endif()
+    if(TKMATHLITE_BUILD_BENCH)
+      add_subdirectory(compare/bench)
+    endif()
   elseif(TKMATHLITE_REQUIRE_COMPARE)
     message(FATAL_ERROR "TKMATHLITE_REQUIRE_COMPARE is set but OpenCASCADE was not found (apt-get install libocct-foundation-dev)")
   else()
     message(STATUS "TKMath-lite: OpenCASCADE not found, comparison suite skipped")
   endif()
 endif()
+
+add_subdirectory(tools/gprot)

@@ -9,6 +9,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 set(TKML_CMP_NAMESPACE tkml)
+
+# Macros defined for the user-side code only (the case objects of both sides), e.g. No_Exception or
+# No_Standard_OutOfRange: OCCT's header-inline checks and the clone's disappear alike, the libraries stay as built.
+set(TKMATHLITE_COMPARE_USER_DEFINES "" CACHE STRING
+    "Definitions (a list) for the comparison cases of both sides, e.g. No_Exception")
 file(GLOB TKML_CMP_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_compare.cxx)
 
 # The clone, namespaced, for this suite only.
@@ -25,13 +30,14 @@ target_compile_options(tkml_cmp_core PRIVATE ${TKMATHLITE_FP_FLAGS})
 # The cases, against OCCT.
 add_library(tkml_cmp_occt OBJECT ${TKML_CMP_CASES})
 target_include_directories(tkml_cmp_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(tkml_cmp_occt PRIVATE CMP_SIDE_OCCT)
+target_compile_definitions(tkml_cmp_occt PRIVATE CMP_SIDE_OCCT ${TKMATHLITE_COMPARE_USER_DEFINES})
 target_compile_options(tkml_cmp_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
 
 # The same cases, against the clone.
 add_library(tkml_cmp_clone OBJECT ${TKML_CMP_CASES})
 target_include_directories(tkml_cmp_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
-target_compile_definitions(tkml_cmp_clone PRIVATE CMP_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE})
+target_compile_definitions(tkml_cmp_clone PRIVATE CMP_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE}
+                           ${TKMATHLITE_COMPARE_USER_DEFINES})
 target_compile_options(tkml_cmp_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
 
 # The list of public members in scope, read from our headers: the coverage check needs one case per member.
@@ -59,6 +65,22 @@ target_compile_definitions(tkml_compare_report PRIVATE TKML_MEMBERS_FILE="${TKML
 target_link_libraries(tkml_compare_report PRIVATE ${TKML_CMP_LIBS})
 add_dependencies(tkml_compare_report tkml_cmp_members)
 add_test(NAME compare.report COMMAND tkml_compare_report)
+
+# The bad-input table docs/bad-inputs.md is generated from the suite: `cmake --build <dir> --target
+# tkml_bad_inputs_doc` rewrites it; the test fails while the committed table differs from a fresh one. Only in the
+# default build: with user-side defines (No_Exception, ...) the outcomes are meant to differ.
+list(JOIN TKMATHLITE_COMPARE_USER_DEFINES " " TKML_USER_DEFINES_TEXT)
+target_compile_definitions(tkml_compare_report PRIVATE TKML_USER_DEFINES_TEXT="${TKML_USER_DEFINES_TEXT}")
+set(TKML_BAD_INPUTS_DOC ${PROJECT_SOURCE_DIR}/docs/bad-inputs.md)
+add_custom_target(tkml_bad_inputs_doc
+  COMMAND tkml_compare_report --bad-inputs ${TKML_BAD_INPUTS_DOC}
+  DEPENDS tkml_compare_report
+  COMMENT "Regenerating docs/bad-inputs.md from the comparison suite")
+if(TKMATHLITE_COMPARE_USER_DEFINES STREQUAL "")
+  add_test(NAME compare.bad_inputs_doc_current
+    COMMAND sh -c "\"$1\" --bad-inputs \"$2\" >/dev/null && diff -u \"$3\" \"$2\" | head -40 && cmp -s \"$3\" \"$2\" || { echo \"docs/bad-inputs.md is out of date: cmake --build <build dir> --target tkml_bad_inputs_doc\"; exit 1; }"
+            sh $<TARGET_FILE:tkml_compare_report> ${CMAKE_CURRENT_BINARY_DIR}/bad-inputs.md ${TKML_BAD_INPUTS_DOC})
+endif()
 
 # The usage examples, built a second time against the real OCCT: same source, same output.
 file(GLOB TKML_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cxx)

@@ -3,6 +3,8 @@
 #include "harness/Compare_Frames.hxx"
 #include "harness/Compare_JsonText.hxx"
 
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include <gp_Ax1.hxx>
@@ -298,6 +300,27 @@ CMP_CASE(gp_Ax2, "InitFromJson(Standard_SStream, Standard_Integer)", texts)
 CMP_CASE(gp_Ax2, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip)
 {
   roundTrip(in, out, ax2(in));
+}
+
+CMP_SIDE_END
+
+CMP_SIDE_BEGIN
+
+// Found by compare/fuzz (regressions/gp_Ax2-DumpJson-plus-nan.bin): a frame whose directions hold NaN,
+// dumped with std::showpos, prints "+nan" and "-nan" with signs no algorithm fixes; the text must still
+// compare equal, NaN for NaN, and everything else bit for bit.
+CMP_CASE_N(gp_Ax2, "DumpJson(Standard_OStream, Standard_Integer) const", nan_showpos, 200)
+{
+  const double aNan = std::nan("");
+  const double aNaNs[2] = {in.flag() ? aNan : -aNan, in.flag() ? aNan : -aNan};
+  const gp_Pnt aP = pnt(in);
+  const gp_Dir aN(aNaNs[0], in.flag() ? 0.0 : aNaNs[1], 1.0);
+  const gp_Ax2 aFrame(aP, aN);
+  std::stringstream aText;
+  aText << std::showpos << std::setprecision(17);
+  aFrame.DumpJson(aText);
+  out.text(aText.str());
+  emit(out, aFrame);
 }
 
 CMP_SIDE_END

@@ -153,7 +153,7 @@ CMP_CASE(gp_Dir, "SetXYZ(gp_XYZ)", random)
 CMP_CASE(gp_Dir, "Coord(Standard_Integer) const", indices)
 {
   const gp_Dir aD = dir(in);
-  out.put(aD.Coord(in.index()));
+  out.put(aD.Coord(validIndexWhenUnchecked(in.index())));
 }
 
 CMP_CASE(gp_Dir, "Coord(Standard_Real, Standard_Real, Standard_Real) const", random)

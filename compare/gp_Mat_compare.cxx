@@ -120,7 +120,7 @@ CMP_CASE(gp_Mat, "SetScale(Standard_Real)", random) { gp_Mat aM = mat(in); aM.Se
 CMP_CASE_N(gp_Mat, "SetValue(Standard_Integer, Standard_Integer, Standard_Real)", indices, 400)
 {
   gp_Mat aM = mat(in);
-  const int aRow = in.index(), aCol = in.index();
+  const int aRow = validIndexWhenUnchecked(in.index()), aCol = validIndexWhenUnchecked(in.index());
   aM.SetValue(aRow, aCol, in.real());
   emit(out, aM);
 }
@@ -133,21 +133,21 @@ CMP_CASE_N(gp_Mat, "Row(Standard_Integer) const", indices, 400) { const gp_Mat a
 CMP_CASE_N(gp_Mat, "Value(Standard_Integer, Standard_Integer) const", indices, 400)
 {
   const gp_Mat aM = mat(in);
-  const int aRow = in.index(), aCol = in.index();
+  const int aRow = validIndexWhenUnchecked(in.index()), aCol = validIndexWhenUnchecked(in.index());
   out.put(aM.Value(aRow, aCol));
 }
 
 CMP_CASE_N(gp_Mat, "operator()(Standard_Integer, Standard_Integer) const", indices, 400)
 {
   const gp_Mat aM = mat(in);
-  const int aRow = in.index(), aCol = in.index();
+  const int aRow = validIndexWhenUnchecked(in.index()), aCol = validIndexWhenUnchecked(in.index());
   out.put(aM(aRow, aCol));
 }
 
 CMP_CASE_N(gp_Mat, "ChangeValue(Standard_Integer, Standard_Integer)", indices, 400)
 {
   gp_Mat aM = mat(in);
-  const int aRow = in.index(), aCol = in.index();
+  const int aRow = validIndexWhenUnchecked(in.index()), aCol = validIndexWhenUnchecked(in.index());
   aM.ChangeValue(aRow, aCol) = in.real();
   emit(out, aM);
 }
@@ -155,7 +155,7 @@ CMP_CASE_N(gp_Mat, "ChangeValue(Standard_Integer, Standard_Integer)", indices, 4
 CMP_CASE_N(gp_Mat, "operator()(Standard_Integer, Standard_Integer)", indices, 400)
 {
   gp_Mat aM = mat(in);
-  const int aRow = in.index(), aCol = in.index();
+  const int aRow = validIndexWhenUnchecked(in.index()), aCol = validIndexWhenUnchecked(in.index());
   aM(aRow, aCol) = in.real();
   emit(out, aM);
 }

@@ -26,7 +26,7 @@ CMP_CASE(gp_Pnt, "gp_Pnt(Standard_Real, Standard_Real, Standard_Real)", random)
 CMP_CASE(gp_Pnt, "SetCoord(Standard_Integer, Standard_Real)", indices)
 {
   gp_Pnt aP = pnt(in);
-  const int anIndex = in.index();
+  const int anIndex = validIndexWhenUnchecked(in.index());
   aP.SetCoord(anIndex, in.real());
   emit(out, aP);
 }
@@ -70,7 +70,7 @@ CMP_CASE(gp_Pnt, "SetXYZ(gp_XYZ)", random)
 CMP_CASE(gp_Pnt, "Coord(Standard_Integer) const", indices)
 {
   const gp_Pnt aP = pnt(in);
-  out.put(aP.Coord(in.index()));
+  out.put(aP.Coord(validIndexWhenUnchecked(in.index())));
 }
 
 CMP_CASE(gp_Pnt, "Coord(Standard_Real, Standard_Real, Standard_Real) const", random)

@@ -84,7 +84,7 @@ static gp_Trsf trsfOfKind(cmp::In& in, const int theKind)
     default: {
       static const int kOutside[] = {-1, 9, 12, 100};
       aT = trsf(in);
-      aT.SetForm(static_cast<gp_TrsfForm>(kOutside[in.pick(4)]));
+      aT.SetForm(trsfForm(kOutside[in.pick(4)]));
       break;
     }
   }
@@ -237,7 +237,7 @@ CMP_CASE(gp_Trsf, "SetRotationPart(gp_Quaternion)", forms)
   gp_Trsf aT = anyTrsf(in);
   if (in.pick(3) == 0)
   {
-    aT.SetForm(static_cast<gp_TrsfForm>(in.form()));
+    aT.SetForm(trsfForm(in.form()));
   }
   const gp_Quaternion aQ = in.pick(4) == 0 ? gp_Quaternion() : quat(in);
   aT.SetRotationPart(aQ);
@@ -314,7 +314,7 @@ CMP_CASE(gp_Trsf, "SetTranslationPart(gp_Vec)", forms)
   gp_Trsf aT = trsfOfCase(in);
   if (in.pick(4) == 0)
   {
-    aT.SetForm(static_cast<gp_TrsfForm>(in.form()));
+    aT.SetForm(trsfForm(in.form()));
   }
   gp_Vec aV;
   switch (in.pick(4))
@@ -332,7 +332,7 @@ CMP_CASE(gp_Trsf, "SetScaleFactor(Standard_Real)", forms)
   gp_Trsf aT = trsfOfCase(in);
   if (in.pick(4) == 0)
   {
-    aT.SetForm(static_cast<gp_TrsfForm>(in.form()));
+    aT.SetForm(trsfForm(in.form()));
   }
   try
   {
@@ -348,7 +348,7 @@ CMP_CASE(gp_Trsf, "SetScaleFactor(Standard_Real)", forms)
 CMP_CASE(gp_Trsf, "SetForm(gp_TrsfForm)", forms)
 {
   gp_Trsf aT = anyTrsf(in);
-  aT.SetForm(static_cast<gp_TrsfForm>(in.form()));
+  aT.SetForm(trsfForm(in.form()));
   emit(out, aT);
 }
 
@@ -431,8 +431,8 @@ CMP_CASE(gp_Trsf, "HVectorialPart() const", random)
 CMP_CASE_N(gp_Trsf, "Value(Standard_Integer, Standard_Integer) const", indices, 1000)
 {
   const gp_Trsf aT = anyTrsf(in);
-  const int aRow = in.index();
-  const int aCol = in.pick(4) == 0 ? 4 : in.index();
+  const int aRow = validIndexWhenUnchecked(in.index());
+  const int aCol = validIndexWhenUnchecked(in.pick(4) == 0 ? 4 : in.index(), 4);
   out.put(aT.Value(aRow, aCol));
 }
 

@@ -73,7 +73,7 @@ CMP_CASE(gp_Vec, "gp_Vec(gp_Pnt, gp_Pnt)", random)
 CMP_CASE(gp_Vec, "SetCoord(Standard_Integer, Standard_Real)", indices)
 {
   gp_Vec aV = vec(in);
-  const int anIndex = in.index();
+  const int anIndex = validIndexWhenUnchecked(in.index());
   const double aValue = in.real();
   aV.SetCoord(anIndex, aValue);
   emit(out, aV);
@@ -118,7 +118,7 @@ CMP_CASE(gp_Vec, "SetXYZ(gp_XYZ)", random)
 CMP_CASE(gp_Vec, "Coord(Standard_Integer) const", indices)
 {
   const gp_Vec aV = vec(in);
-  out.put(aV.Coord(in.index()));
+  out.put(aV.Coord(validIndexWhenUnchecked(in.index())));
 }
 
 CMP_CASE(gp_Vec, "Coord(Standard_Real, Standard_Real, Standard_Real) const", random)

@@ -57,7 +57,7 @@ CMP_CASE(gp_XYZ, "SetCoord(Standard_Real, Standard_Real, Standard_Real)", random
 CMP_CASE_N(gp_XYZ, "SetCoord(Standard_Integer, Standard_Real)", indices, 400)
 {
   gp_XYZ aV = xyz(in);
-  const int anIndex = in.index();
+  const int anIndex = validIndexWhenUnchecked(in.index());
   const double aValue = in.real();
   aV.SetCoord(anIndex, aValue);
   emit(out, aV);
@@ -70,13 +70,13 @@ CMP_CASE(gp_XYZ, "SetZ(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV.SetZ(i
 CMP_CASE_N(gp_XYZ, "Coord(Standard_Integer) const", indices, 400)
 {
   const gp_XYZ aV = xyz(in);
-  out.put(aV.Coord(in.index()));
+  out.put(aV.Coord(validIndexWhenUnchecked(in.index())));
 }
 
 CMP_CASE_N(gp_XYZ, "ChangeCoord(Standard_Integer)", indices, 400)
 {
   gp_XYZ aV = xyz(in);
-  const int anIndex = in.index();
+  const int anIndex = validIndexWhenUnchecked(in.index());
   const double aValue = in.real();
   aV.ChangeCoord(anIndex) = aValue;
   emit(out, aV);

@@ -102,9 +102,15 @@ inline Standard_Real RealPart(const Standard_Real theValue)
 {
   return std::fabs(IntegerPart(theValue) - theValue);
 }
-//! Conversion to int, saturated at INT_MIN and INT_MAX.
+//! Conversion to int, truncated towards zero and saturated at INT_MIN and INT_MAX; NaN gives INT_MIN.
 inline Standard_Integer RealToInt(const Standard_Real theValue)
 {
+  // NaN has no integer value; INT_MIN is what the x86-64 conversion instruction gives for it, so
+  // the result is OCCT's on that target without the undefined cast.
+  if (theValue != theValue)
+  {
+    return INT_MIN;
+  }
   return theValue < INT_MIN ? INT_MIN
        : theValue > INT_MAX ? INT_MAX
                             : static_cast<Standard_Integer>(theValue);

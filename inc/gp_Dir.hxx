@@ -36,8 +36,8 @@ public:
   //! (theXv, theYv, theZv) divided by its length; throws Standard_ConstructionError if that is <= Resolution.
   gp_Dir(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv);
 
-  //! Replaces coordinate theIndex (1..3, else Standard_OutOfRange) and renormalises; throws
-  //! Standard_ConstructionError if the new length is <= Resolution.
+  //! Replaces coordinate theIndex (1..3, else Standard_OutOfRange; with No_Exception, Z) and renormalises;
+  //! throws Standard_ConstructionError if the new length is <= Resolution.
   void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi);
 
   //! Sets the direction of (theXv, theYv, theZv); throws Standard_ConstructionError for a null vector.
@@ -51,7 +51,7 @@ public:
   //! Sets the direction of theCoord; throws Standard_ConstructionError for a null vector.
   void SetXYZ(const gp_XYZ& theCoord);
 
-  //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index.
+  //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
   Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
   //! Copies the three coordinates out.

@@ -86,11 +86,12 @@ public:
   }
 
   //! Sets entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
+  //! With No_Exception, a row or column outside 1..3 means row or column 3.
   void SetValue(const Standard_Integer theRow, const Standard_Integer theCol, const Standard_Real theValue)
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::SetValue: index outside 1..3");
-    myMat[theRow - 1][theCol - 1] = theValue;
+    myMat[offsetOf(theRow)][offsetOf(theCol)] = theValue;
   }
 
   //! Column theCol as a triple; never throws: an index other than 1 or 2 gives column 3.
@@ -112,11 +113,12 @@ public:
   Standard_EXPORT gp_XYZ Row(const Standard_Integer theRow) const;
 
   //! Entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
+  //! With No_Exception, a row or column outside 1..3 means row or column 3.
   const Standard_Real& Value(const Standard_Integer theRow, const Standard_Integer theCol) const
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::Value: index outside 1..3");
-    return myMat[theRow - 1][theCol - 1];
+    return myMat[offsetOf(theRow)][offsetOf(theCol)];
   }
 
   //! Same as Value.
@@ -126,11 +128,12 @@ public:
   }
 
   //! Writable entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
+  //! With No_Exception, a row or column outside 1..3 means row or column 3.
   Standard_Real& ChangeValue(const Standard_Integer theRow, const Standard_Integer theCol)
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::ChangeValue: index outside 1..3");
-    return myMat[theRow - 1][theCol - 1];
+    return myMat[offsetOf(theRow)][offsetOf(theCol)];
   }
 
   //! Same as ChangeValue.
@@ -249,6 +252,13 @@ public:
   friend class gp_XYZ;
 
 private:
+  //! Array offset of row or column theIndex: theIndex - 1 for 1..3, else 2, so that an accessor whose range
+  //! check is compiled out never leaves the matrix. Behind the check, it folds to theIndex - 1.
+  static Standard_Integer offsetOf(const Standard_Integer theIndex)
+  {
+    return static_cast<unsigned int>(theIndex) - 1u < 3u ? theIndex - 1 : 2;
+  }
+
   Standard_Real myMat[3][3];
 };
 

@@ -37,7 +37,7 @@ public:
   {
   }
 
-  //! Sets coordinate theIndex (1..3); throws Standard_OutOfRange for any other index.
+  //! Sets coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
   void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
 
   //! Sets the three coordinates.
@@ -54,7 +54,7 @@ public:
   //! Overwrites X, Y and Z from theCoord.
   void SetXYZ(const gp_XYZ& theCoord) { myXYZ = theCoord; }
 
-  //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index.
+  //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
   Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
   //! Writes X, Y and Z into theXp, theYp, theZp.

@@ -118,7 +118,8 @@ public:
   const gp_Mat& HVectorialPart() const { return myMatrix; }
 
   //! Entry (theRow, theCol) of the 3x4 matrix: s * Mij for theCol <= 3, t_i for theCol = 4;
-  //! throws Standard_OutOfRange outside rows 1..3, columns 1..4.
+  //! throws Standard_OutOfRange outside rows 1..3, columns 1..4. With No_Exception, a column above 4 reads
+  //! t and one below 1 column 3, a row outside 1..3 row 3.
   Standard_Real Value(const Standard_Integer theRow, const Standard_Integer theCol) const;
 
   //! Replaces this by its inverse; throws Standard_ConstructionError when |s| <= gp::Resolution()

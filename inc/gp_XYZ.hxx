@@ -35,10 +35,11 @@ public:
   }
 
   //! Replaces coordinate theIndex (1 = X, 2 = Y, 3 = Z); throws Standard_OutOfRange otherwise.
+  //! With No_Exception, an index outside 1..3 replaces Z.
   void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
   {
     Standard_OutOfRange_Raise_if(theIndex < 1 || theIndex > 3, "gp_XYZ::SetCoord: index outside 1..3");
-    (&x)[theIndex - 1] = theXi;
+    (&x)[offsetOf(theIndex)] = theXi;
   }
 
   void SetX(const Standard_Real theX) { x = theX; }
@@ -46,17 +47,19 @@ public:
   void SetZ(const Standard_Real theZ) { z = theZ; }
 
   //! Coordinate theIndex (1 = X, 2 = Y, 3 = Z); throws Standard_OutOfRange otherwise.
+  //! With No_Exception, an index outside 1..3 reads Z.
   Standard_Real Coord(const Standard_Integer theIndex) const
   {
     Standard_OutOfRange_Raise_if(theIndex < 1 || theIndex > 3, "gp_XYZ::Coord: index outside 1..3");
-    return GetData()[theIndex - 1];
+    return GetData()[offsetOf(theIndex)];
   }
 
   //! Writable coordinate theIndex (1 = X, 2 = Y, 3 = Z); throws Standard_OutOfRange otherwise.
+  //! With No_Exception, an index outside 1..3 gives Z.
   Standard_Real& ChangeCoord(const Standard_Integer theIndex)
   {
     Standard_OutOfRange_Raise_if(theIndex < 1 || theIndex > 3, "gp_XYZ::ChangeCoord: index outside 1..3");
-    return (&x)[theIndex - 1];
+    return (&x)[offsetOf(theIndex)];
   }
 
   //! Copies the three coordinates out.
@@ -321,6 +324,13 @@ public:
   Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos);
 
 private:
+  //! Offset of coordinate theIndex from x: theIndex - 1 for 1..3, else 2 (Z), so that an accessor whose range
+  //! check is compiled out never leaves the object. Behind the check, it folds to theIndex - 1.
+  static Standard_Integer offsetOf(const Standard_Integer theIndex)
+  {
+    return static_cast<unsigned int>(theIndex) - 1u < 3u ? theIndex - 1 : 2;
+  }
+
   Standard_Real x;
   Standard_Real y;
   Standard_Real z;

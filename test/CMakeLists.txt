@@ -2,11 +2,25 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB TKMATHLITE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cxx)
+# NoException_<Class>_test.cxx are built apart (below), each with the range checks compiled out.
+list(FILTER TKMATHLITE_UNIT_TESTS EXCLUDE REGEX "/NoException_[^/]*_test\\.cxx$")
 add_executable(tkml_unit_tests ${TKMATHLITE_UNIT_TESTS})
 target_include_directories(tkml_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tkml_unit_tests PRIVATE ${TKMATHLITE_FP_FLAGS})
 target_link_libraries(tkml_unit_tests PRIVATE TKMathLite::TKMathLite GTest::gtest GTest::gtest_main)
 gtest_discover_tests(tkml_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+
+# The index accessors with No_Exception: each file its own executable, so that the unchecked inline functions
+# never meet the unit tests that expect the checks; the sanitize build runs them under ASan.
+file(GLOB TKMATHLITE_NOEXCEPTION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/NoException_*_test.cxx)
+foreach(aSource ${TKMATHLITE_NOEXCEPTION_TESTS})
+  get_filename_component(aName ${aSource} NAME_WE)
+  add_executable(tkml_${aName} ${aSource})
+  target_compile_definitions(tkml_${aName} PRIVATE No_Exception)
+  target_compile_options(tkml_${aName} PRIVATE ${TKMATHLITE_FP_FLAGS})
+  target_link_libraries(tkml_${aName} PRIVATE TKMathLite::TKMathLite GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(tkml_${aName} TEST_PREFIX "noexception." DISCOVERY_TIMEOUT 60)
+endforeach()
 
 # The public headers must stay usable from C++11 code, as OCCT 7.6.3's are.
 file(GLOB TKMATHLITE_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/inc/*.hxx)

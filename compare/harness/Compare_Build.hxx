@@ -240,6 +240,24 @@ inline gp_Ax3 ax3(cmp::In& in)
   return aFrame;
 }
 
+//! An int drawn for an enumeration, made a value the enumeration can hold. C++ gives an enumeration without a
+//! fixed underlying type only the values of its smallest bit-field (gp_TrsfForm, enumerators 0..8: 0..15;
+//! gp_EulerSequence, 0..25: 0..31); casting anything beyond (-1, 100, INT_MIN) is undefined behaviour in OCCT as
+//! in the clone, and UBSan reports the first load. Such a draw becomes one of the values no enumerator names,
+//! theFirstUnnamed..theLast, so the cases still pass values outside the enumerators; the others are unchanged.
+inline int withinEnumRange(int theValue, int theFirstUnnamed, int theLast)
+{
+  if (theValue >= 0 && theValue <= theLast)
+  {
+    return theValue;
+  }
+  const unsigned int aSpan = static_cast<unsigned int>(theLast - theFirstUnnamed + 1);
+  return theFirstUnnamed + static_cast<int>(static_cast<unsigned int>(theValue) % aSpan);
+}
+
+//! A gp_TrsfForm from an int draw (in.form(), a table of values outside the enumerators): see withinEnumRange.
+inline gp_TrsfForm trsfForm(int theValue) { return static_cast<gp_TrsfForm>(withinEnumRange(theValue, 9, 15)); }
+
 //! Transformations of every form, built through their setters; some setters throw on bad draws
 //! (a null scale, say), on both sides.
 inline gp_Trsf trsf(cmp::In& in)
@@ -292,13 +310,14 @@ inline gp_Trsf trsf(cmp::In& in)
   {
     case 0: aT.SetScaleFactor(in.real()); break;
     case 1: aT.SetTranslationPart(vec(in)); break;
-    case 2: aT.SetForm(static_cast<gp_TrsfForm>(in.form())); break;
+    case 2: aT.SetForm(trsfForm(in.form())); break;
     default: break;
   }
   return aT;
 }
 
-inline gp_EulerSequence seq(cmp::In& in) { return static_cast<gp_EulerSequence>(in.seq()); }
+//! A gp_EulerSequence from in.seq(): the 26 enumerators mostly, sometimes 26..31 (see withinEnumRange).
+inline gp_EulerSequence seq(cmp::In& in) { return static_cast<gp_EulerSequence>(withinEnumRange(in.seq(), 26, 31)); }
 
 inline void emit(cmp::Out& out, const gp_XYZ& theV)
 {

@@ -2,12 +2,17 @@
 //
 // Both sides construct an In from the same seed and case index and call the same draws in the same
 // order (the case text is the same), so they see the same numbers. Nothing here touches a gp type.
+//
+// Two sources: splitmix64 from a seed (the suite), or a byte buffer (the fuzzer, compare/fuzz/). In the
+// byte mode every draw reads the next bytes (zeros once the buffer is used up), and the draws of doubles
+// and integers return the raw bytes part of the time, so that any bit pattern can reach a member.
 #ifndef TKMathLite_Compare_Input_hxx
 #define TKMathLite_Compare_Input_hxx
 
 #include <cfloat>
 #include <climits>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -37,6 +42,17 @@ public:
     next();
   }
 
+  //! Byte mode: the draws come from theData[0, theSize) in order, then zeros. theData must outlive this.
+  In(const std::uint8_t* theData, std::size_t theSize, int theCaseIndex)
+      : myState(0), myCase(theCaseIndex), myBytes(theData), mySize(theSize)
+  {
+  }
+
+  //! True in the byte mode.
+  bool fromBytes() const { return myBytes != nullptr; }
+  //! Bytes read so far in the byte mode (past the end counts too: those read as zeros).
+  std::size_t bytesUsed() const { return myPos; }
+
   int caseIndex() const { return myCase; }
 
   //! The family of this case: 5 in 10 ordinary, then one each of wide, special, mixed, ties.
@@ -52,9 +68,13 @@ public:
     }
   }
 
-  //! 64 random bits (splitmix64).
+  //! 64 random bits (splitmix64), or the next 8 bytes in the byte mode.
   std::uint64_t next()
   {
+    if (myBytes != nullptr)
+    {
+      return takeBytes(8);
+    }
     myState += 0x9E3779B97F4A7C15ULL;
     std::uint64_t aZ = myState;
     aZ = (aZ ^ (aZ >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -63,8 +83,17 @@ public:
   }
 
   //! Uniform integer in [0, theCount).
-  int pick(int theCount) { return static_cast<int>(next() % static_cast<std::uint64_t>(theCount)); }
-  bool flag() { return (next() & 1) != 0; }
+  int pick(int theCount)
+  {
+    if (myBytes != nullptr)
+    {
+      // as few bytes as the count needs, so that a short fuzz input still makes many choices
+      const int aWidth = theCount <= 256 ? 1 : (theCount <= 65536 ? 2 : 8);
+      return static_cast<int>(takeBytes(aWidth) % static_cast<std::uint64_t>(theCount));
+    }
+    return static_cast<int>(next() % static_cast<std::uint64_t>(theCount));
+  }
+  bool flag() { return ((myBytes != nullptr ? takeBytes(1) : next()) & 1) != 0; }
   //! Uniform in [0, 1).
   double unitInterval() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
 
@@ -123,9 +152,13 @@ public:
     return kTable[pick(static_cast<int>(sizeof(kTable) / sizeof(kTable[0])))];
   }
 
-  //! A double from this case's family.
+  //! A double from this case's family (in the byte mode, a raw 8-byte double one time in four).
   double real()
   {
+    if (rawTurn())
+    {
+      return rawDouble();
+    }
     switch (mode())
     {
       case Mode::Wide: return pick(4) == 0 ? ordinary() : wide();
@@ -136,9 +169,13 @@ public:
     }
   }
 
-  //! A double from any family.
+  //! A double from any family (in the byte mode, a raw 8-byte double one time in four).
   double any()
   {
+    if (rawTurn())
+    {
+      return rawDouble();
+    }
     switch (pick(4))
     {
       case 0: return wide();
@@ -151,6 +188,10 @@ public:
   //! Angles: ordinary ones, multiples of pi/2 and a hair beside them, and specials.
   double angle()
   {
+    if (rawTurn())
+    {
+      return rawDouble();
+    }
     const Mode aMode = mode();
     if (aMode == Mode::Special || aMode == Mode::Mixed)
     {
@@ -180,6 +221,10 @@ public:
   //! An index: 1, 2, 3 mostly; also 0, 4, -1, INT_MIN, INT_MAX, 5.
   int index()
   {
+    if (rawTurn())
+    {
+      return rawInt();
+    }
     static const int kOdd[] = {0, 4, -1, INT_MIN, INT_MAX, 5, -3};
     if (pick(4) == 0)
     {
@@ -191,6 +236,10 @@ public:
   //! An exponent for Power: -6..6 mostly; also INT_MIN, INT_MAX and large ones.
   int integer()
   {
+    if (rawTurn())
+    {
+      return rawInt();
+    }
     static const int kOdd[] = {INT_MIN, INT_MAX, INT_MIN + 1, 1000, -1000, 31, -32};
     if (pick(10) == 0)
     {
@@ -202,6 +251,10 @@ public:
   //! A gp_EulerSequence value: the 26 enumerators mostly, sometimes one outside them.
   int seq()
   {
+    if (rawTurn())
+    {
+      return rawInt();
+    }
     static const int kOutside[] = {-1, 26, 27, 100, INT_MIN, INT_MAX};
     if (pick(8) == 0)
     {
@@ -213,6 +266,10 @@ public:
   //! A gp_TrsfForm value: the 8 enumerators mostly, sometimes one outside them.
   int form()
   {
+    if (rawTurn())
+    {
+      return rawInt();
+    }
     static const int kOutside[] = {-1, 8, 9, 100};
     if (pick(8) == 0)
     {
@@ -281,8 +338,16 @@ public:
   //! A uniformly distributed unit vector.
   void randomUnit(double& theX, double& theY, double& theZ)
   {
-    for (;;)
+    for (int aTry = 0;; ++aTry)
     {
+      if (myBytes != nullptr && aTry == kByteModeTries)
+      {
+        // the bytes keep being rejected (zeros past the end do): settle on an axis
+        theX = 0.0;
+        theY = 0.0;
+        theZ = 1.0;
+        return;
+      }
       theX = 2.0 * unitInterval() - 1.0;
       theY = 2.0 * unitInterval() - 1.0;
       theZ = 2.0 * unitInterval() - 1.0;
@@ -316,9 +381,46 @@ public:
     theZ /= aLen;
   }
 
+  //! Byte mode: the next theCount (1..8) bytes, little-endian; zeros past the end of the buffer.
+  std::uint64_t takeBytes(int theCount)
+  {
+    std::uint64_t aValue = 0;
+    for (int i = 0; i < theCount; ++i, ++myPos)
+    {
+      const std::uint64_t aByte = myPos < mySize ? myBytes[myPos] : 0;
+      aValue |= aByte << (8 * i);
+    }
+    return aValue;
+  }
+
 private:
+  //! Byte mode: attempts of randomUnit before it gives up on the bytes.
+  static const int kByteModeTries = 4;
+
+  //! Byte mode only: whether this draw returns raw bits (one byte decides, one time in four).
+  bool rawTurn() { return myBytes != nullptr && (takeBytes(1) & 3) == 0; }
+
+  double rawDouble()
+  {
+    const std::uint64_t aBits = takeBytes(8);
+    double aValue = 0.0;
+    std::memcpy(&aValue, &aBits, sizeof(aValue));
+    return aValue;
+  }
+
+  int rawInt()
+  {
+    const std::uint32_t aBits = static_cast<std::uint32_t>(takeBytes(4));
+    std::int32_t aValue = 0;
+    std::memcpy(&aValue, &aBits, sizeof(aValue));
+    return aValue;
+  }
+
   std::uint64_t myState;
   int myCase;
+  const std::uint8_t* myBytes = nullptr; //!< the byte mode's buffer; null in the PRNG mode
+  std::size_t mySize = 0;
+  std::size_t myPos = 0;
 };
 
 } // namespace cmp

@@ -37,13 +37,17 @@ std::uint64_t bitsOf(double theValue)
   return aBits;
 }
 
-//! NaN text prints as "nan" or "-nan" depending on a sign no algorithm fixes: any NaN equals any NaN.
+//! NaN text prints as "nan", "-nan" or (with showpos) "+nan" depending on a sign no algorithm fixes:
+//! any NaN equals any NaN.
 std::string withoutNanSigns(std::string theText)
 {
-  std::string::size_type aPos = 0;
-  while ((aPos = theText.find("-nan", aPos)) != std::string::npos)
+  for (const char* aSigned : {"-nan", "+nan"})
   {
-    theText.erase(aPos, 1);
+    std::string::size_type aPos = 0;
+    while ((aPos = theText.find(aSigned, aPos)) != std::string::npos)
+    {
+      theText.erase(aPos, 1);
+    }
   }
   return theText;
 }

@@ -35,11 +35,38 @@
 #endif
 #define CMP_SIDE_END }
 
+//! 1 when the user-side code of this build has the header-inline index checks compiled out (No_Exception or
+//! No_Standard_OutOfRange, see TKMATHLITE_COMPARE_USER_DEFINES), else 0.
+#if defined(No_Exception) || defined(No_Standard_OutOfRange)
+  #define CMP_INDEX_CHECKS_OFF 1
+#else
+  #define CMP_INDEX_CHECKS_OFF 0
+#endif
+
 namespace CMP_SIDE_NS
 {
 #if defined(CMP_SIDE_CLONE)
 using namespace ::TKMATHLITE_NAMESPACE;
 #endif
+
+//! The index to hand to a header-inline accessor (gp_XYZ::Coord, gp_Mat::Value, gp_Trsf::Value, ...), valid
+//! range 1..theLast. Unchanged while the accessor checks its index (out-of-range draws must throw on both
+//! sides); with the check compiled out, OCCT's accessor would read or write outside the object, which is
+//! undefined behaviour and nothing to compare, so an out-of-range draw becomes 1 + (|index| mod theLast).
+//! Takes the draw as an argument, so both builds consume the same draws in the same order.
+inline int validIndexWhenUnchecked(int theIndex, int theLast = 3)
+{
+#if CMP_INDEX_CHECKS_OFF
+  if (theIndex < 1 || theIndex > theLast)
+  {
+    const int aRest = theIndex % theLast; // in (-theLast, theLast), no overflow for INT_MIN
+    return 1 + (aRest < 0 ? -aRest : aRest);
+  }
+#else
+  (void)theLast;
+#endif
+  return theIndex;
+}
 
 //! The class name of an exception without any namespace: both libraries' classes compare by name.
 inline std::string exceptionName(const std::type_info& theType)
