@@ -30,7 +30,11 @@ set(TKMATHLITE_SPEED_FLAGS $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # the first report ends the program, so a run with no report is a clean run. OCCT's libraries stay as shipped.
 option(TKMATHLITE_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TKMATHLITE_SANITIZE)
-  set(TKMATHLITE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Not the enum check: a gp_TrsfForm outside the enumerators is part of OCCT's API surface (SetForm takes
+  # any value, InitFromJson stores whatever integer the text holds), so OCCT's own inline Form() would be
+  # reported for inputs the comparison feeds it on purpose.
+  set(TKMATHLITE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=enum -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
   add_compile_options(${TKMATHLITE_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
 endif()
