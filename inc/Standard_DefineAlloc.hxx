@@ -2,7 +2,7 @@
 #ifndef TKMathLite_Standard_DefineAlloc_hxx
 #define TKMathLite_Standard_DefineAlloc_hxx
 
-#include <cstddef>
+#include <stddef.h>
 
 //! Routes array allocations of the class through Standard::Allocate and Standard::Free.
 #define DEFINE_STANDARD_ALLOC_ARRAY                                \

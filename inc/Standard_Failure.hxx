@@ -2,10 +2,8 @@
 #ifndef TKMathLite_Standard_Failure_hxx
 #define TKMathLite_Standard_Failure_hxx
 
-#include <string>
 #include "Standard_CString.hxx"
-#include "Standard_OStream.hxx"
-#include "Standard_SStream.hxx"
+#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_Transient.hxx"
 
 TKMATHLITE_NS_BEGIN
@@ -55,8 +53,10 @@ protected:
   Standard_EXPORT virtual void Throw() const;
 
 private:
-  std::string myMessage;
-  std::string myStackTrace;
+  // Owned copies (new[]), or null for an empty text; kept as plain pointers so that this header needs
+  // no <string>.
+  char* myMessage;
+  char* myStackTrace;
 };
 
 inline Standard_OStream& operator<<(Standard_OStream& theStream, const Standard_Failure& theFailure)

@@ -2,10 +2,9 @@
 #ifndef TKMathLite_Standard_Real_hxx
 #define TKMathLite_Standard_Real_hxx
 
-#include <cmath>
 #include <float.h>
 #include "Standard_values.h"
-#include "Standard_math.hxx"
+#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_TypeDef.hxx"
 
 TKMATHLITE_NS_BEGIN
@@ -44,10 +43,11 @@ Standard_EXPORT Standard_Real Log(const Standard_Real theValue);
 //! (-0 gives -0, NaN passes).
 Standard_EXPORT Standard_Real Sqrt(const Standard_Real theValue);
 
-// Plain helpers, inline.
+// Plain helpers, inline. They call the compiler's builtins (the libm functions of the same names,
+// or their inline expansion where the compiler has one), so that this header needs no <cmath>.
 
 inline Standard_Real RealSmall() { return DBL_MIN; }
-inline Standard_Real Abs(const Standard_Real theValue) { return std::fabs(theValue); }
+inline Standard_Real Abs(const Standard_Real theValue) { return __builtin_fabs(theValue); }
 //! True when the two values differ by less than RealSmall().
 inline Standard_Boolean IsEqual(const Standard_Real theA, const Standard_Real theB)
 {
@@ -63,9 +63,9 @@ inline Standard_Integer RealMantissa() { return DBL_MANT_DIG; }
 inline Standard_Integer RealRadix() { return FLT_RADIX; }
 inline Standard_Integer RealSize() { return BITS(Standard_Real); }
 inline Standard_Real IntToReal(const Standard_Integer theValue) { return theValue; }
-inline Standard_Real ATan(const Standard_Real theValue) { return std::atan(theValue); }
-inline Standard_Real Ceiling(const Standard_Real theValue) { return std::ceil(theValue); }
-inline Standard_Real Cos(const Standard_Real theValue) { return std::cos(theValue); }
+inline Standard_Real ATan(const Standard_Real theValue) { return __builtin_atan(theValue); }
+inline Standard_Real Ceiling(const Standard_Real theValue) { return __builtin_ceil(theValue); }
+inline Standard_Real Cos(const Standard_Real theValue) { return __builtin_cos(theValue); }
 //! Gap to the next double away from zero; DBL_MIN for +-0 (see NextAfter), 0 for +-DBL_MAX, -inf for +-inf.
 inline Standard_Real Epsilon(const Standard_Real theValue)
 {
@@ -75,14 +75,14 @@ inline Standard_Real Epsilon(const Standard_Real theValue)
   }
   return theValue - NextAfter(theValue, RealFirst());
 }
-inline Standard_Real Exp(const Standard_Real theValue) { return std::exp(theValue); }
-inline Standard_Real Floor(const Standard_Real theValue) { return std::floor(theValue); }
+inline Standard_Real Exp(const Standard_Real theValue) { return __builtin_exp(theValue); }
+inline Standard_Real Floor(const Standard_Real theValue) { return __builtin_floor(theValue); }
 //! The value truncated towards zero.
 inline Standard_Real IntegerPart(const Standard_Real theValue)
 {
-  return theValue > 0 ? std::floor(theValue) : std::ceil(theValue);
+  return theValue > 0 ? __builtin_floor(theValue) : __builtin_ceil(theValue);
 }
-inline Standard_Real Log10(const Standard_Real theValue) { return std::log10(theValue); }
+inline Standard_Real Log10(const Standard_Real theValue) { return __builtin_log10(theValue); }
 //! The larger value: the first on a tie, the second when they are unordered (a NaN on either side).
 inline Standard_Real Max(const Standard_Real theA, const Standard_Real theB)
 {
@@ -95,12 +95,12 @@ inline Standard_Real Min(const Standard_Real theA, const Standard_Real theB)
 }
 inline Standard_Real Pow(const Standard_Real theValue, const Standard_Real theP)
 {
-  return std::pow(theValue, theP);
+  return __builtin_pow(theValue, theP);
 }
 //! The fractional part, as a non-negative value.
 inline Standard_Real RealPart(const Standard_Real theValue)
 {
-  return std::fabs(IntegerPart(theValue) - theValue);
+  return __builtin_fabs(IntegerPart(theValue) - theValue);
 }
 //! Conversion to int, truncated towards zero and saturated at INT_MIN and INT_MAX; NaN gives INT_MIN.
 inline Standard_Integer RealToInt(const Standard_Real theValue)
@@ -127,11 +127,11 @@ inline Standard_Real Round(const Standard_Real theValue)
 {
   return IntegerPart(theValue + (theValue > 0 ? 0.5 : -0.5));
 }
-inline Standard_Real Sin(const Standard_Real theValue) { return std::sin(theValue); }
-inline Standard_Real ASinh(const Standard_Real theValue) { return std::asinh(theValue); }
+inline Standard_Real Sin(const Standard_Real theValue) { return __builtin_sin(theValue); }
+inline Standard_Real ASinh(const Standard_Real theValue) { return __builtin_asinh(theValue); }
 inline Standard_Real Square(const Standard_Real theValue) { return theValue * theValue; }
-inline Standard_Real Tan(const Standard_Real theValue) { return std::tan(theValue); }
-inline Standard_Real Tanh(const Standard_Real theValue) { return std::tanh(theValue); }
+inline Standard_Real Tan(const Standard_Real theValue) { return __builtin_tan(theValue); }
+inline Standard_Real Tanh(const Standard_Real theValue) { return __builtin_tanh(theValue); }
 
 TKMATHLITE_NS_END
 

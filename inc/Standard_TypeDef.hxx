@@ -2,8 +2,8 @@
 #ifndef TKMathLite_Standard_TypeDef_hxx
 #define TKMathLite_Standard_TypeDef_hxx
 
-#include <cstddef>
-#include <ctime>
+#include <stddef.h>
+#include <time.h>
 #include <stdint.h>
 #ifndef __STDC_FORMAT_MACROS
   #define __STDC_FORMAT_MACROS
@@ -27,7 +27,7 @@ typedef double Standard_Real;
 typedef unsigned char Standard_Byte;
 typedef void* Standard_Address;
 typedef size_t Standard_Size;
-typedef std::time_t Standard_Time;
+typedef time_t Standard_Time;
 
 // Characters, narrow then wide, and the two string pointers built on them.
 typedef char Standard_Character;

@@ -4,8 +4,7 @@
 
 #include "gp_Dir.hxx"
 #include "gp_Pnt.hxx"
-#include "Standard_OStream.hxx"
-#include "Standard_SStream.hxx"
+#include "TKMathLite_StdIncludes.hxx"
 
 TKMATHLITE_NS_BEGIN
 

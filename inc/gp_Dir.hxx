@@ -205,7 +205,7 @@ inline gp_Dir::gp_Dir(const gp_Vec& theV)
   const Standard_Real aX = aSrc.X();
   const Standard_Real aY = aSrc.Y();
   const Standard_Real aZ = aSrc.Z();
-  const Standard_Real aLength = sqrt(aX * aX + aY * aY + aZ * aZ);
+  const Standard_Real aLength = __builtin_sqrt(aX * aX + aY * aY + aZ * aZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir() - null vector");
   myXYZ.SetX(aX / aLength);
   myXYZ.SetY(aY / aLength);
@@ -217,7 +217,7 @@ inline gp_Dir::gp_Dir(const gp_XYZ& theCoord)
   const Standard_Real aX = theCoord.X();
   const Standard_Real aY = theCoord.Y();
   const Standard_Real aZ = theCoord.Z();
-  const Standard_Real aLength = sqrt(aX * aX + aY * aY + aZ * aZ);
+  const Standard_Real aLength = __builtin_sqrt(aX * aX + aY * aY + aZ * aZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir() - null vector");
   myXYZ.SetX(aX / aLength);
   myXYZ.SetY(aY / aLength);
@@ -226,7 +226,7 @@ inline gp_Dir::gp_Dir(const gp_XYZ& theCoord)
 
 inline gp_Dir::gp_Dir(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
 {
-  const Standard_Real aLength = sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
+  const Standard_Real aLength = __builtin_sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir() - null vector");
   myXYZ.SetX(theXv / aLength);
   myXYZ.SetY(theYv / aLength);
@@ -252,7 +252,7 @@ inline void gp_Dir::SetCoord(const Standard_Integer theIndex, const Standard_Rea
   {
     aZ = theXi;
   }
-  const Standard_Real aLength = sqrt(aX * aX + aY * aY + aZ * aZ);
+  const Standard_Real aLength = __builtin_sqrt(aX * aX + aY * aY + aZ * aZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetCoord() - null result");
   myXYZ.SetX(aX / aLength);
   myXYZ.SetY(aY / aLength);
@@ -261,7 +261,7 @@ inline void gp_Dir::SetCoord(const Standard_Integer theIndex, const Standard_Rea
 
 inline void gp_Dir::SetCoord(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
 {
-  const Standard_Real aLength = sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
+  const Standard_Real aLength = __builtin_sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetCoord() - null vector");
   myXYZ.SetX(theXv / aLength);
   myXYZ.SetY(theYv / aLength);
@@ -272,7 +272,7 @@ inline void gp_Dir::SetX(const Standard_Real theX)
 {
   const Standard_Real aY = myXYZ.Y();
   const Standard_Real aZ = myXYZ.Z();
-  const Standard_Real aLength = sqrt(theX * theX + aY * aY + aZ * aZ);
+  const Standard_Real aLength = __builtin_sqrt(theX * theX + aY * aY + aZ * aZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetX() - null result");
   myXYZ.SetX(theX / aLength);
   myXYZ.SetY(aY / aLength);
@@ -283,7 +283,7 @@ inline void gp_Dir::SetY(const Standard_Real theY)
 {
   const Standard_Real aX = myXYZ.X();
   const Standard_Real aZ = myXYZ.Z();
-  const Standard_Real aLength = sqrt(aX * aX + theY * theY + aZ * aZ);
+  const Standard_Real aLength = __builtin_sqrt(aX * aX + theY * theY + aZ * aZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetY() - null result");
   myXYZ.SetX(aX / aLength);
   myXYZ.SetY(theY / aLength);
@@ -294,7 +294,7 @@ inline void gp_Dir::SetZ(const Standard_Real theZ)
 {
   const Standard_Real aX = myXYZ.X();
   const Standard_Real aY = myXYZ.Y();
-  const Standard_Real aLength = sqrt(aX * aX + aY * aY + theZ * theZ);
+  const Standard_Real aLength = __builtin_sqrt(aX * aX + aY * aY + theZ * theZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetZ() - null result");
   myXYZ.SetX(aX / aLength);
   myXYZ.SetY(aY / aLength);
@@ -306,7 +306,7 @@ inline void gp_Dir::SetXYZ(const gp_XYZ& theCoord)
   const Standard_Real aX = theCoord.X();
   const Standard_Real aY = theCoord.Y();
   const Standard_Real aZ = theCoord.Z();
-  const Standard_Real aLength = sqrt(aX * aX + aY * aY + aZ * aZ);
+  const Standard_Real aLength = __builtin_sqrt(aX * aX + aY * aY + aZ * aZ);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetXYZ() - null vector");
   myXYZ.SetX(aX / aLength);
   myXYZ.SetY(aY / aLength);

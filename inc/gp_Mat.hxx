@@ -4,7 +4,7 @@
 
 #include "gp.hxx"
 #include "Standard_ConstructionError.hxx"
-#include "Standard_OStream.hxx"
+#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_OutOfRange.hxx"
 
 TKMATHLITE_NS_BEGIN

@@ -188,7 +188,7 @@ TKMATHLITE_NS_BEGIN
 
 inline Standard_Real gp_Pnt::Distance(const gp_Pnt& theOther) const
 {
-  return sqrt(SquareDistance(theOther));
+  return __builtin_sqrt(SquareDistance(theOther));
 }
 
 inline Standard_Real gp_Pnt::SquareDistance(const gp_Pnt& theOther) const

@@ -6,9 +6,8 @@
 #include "gp_Mat.hxx"
 #include "gp_XYZ.hxx"
 #include "Standard_ConstructionError.hxx"
-#include "Standard_OStream.hxx"
+#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_OutOfRange.hxx"
-#include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN
 

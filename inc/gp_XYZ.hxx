@@ -5,9 +5,8 @@
 #include "gp.hxx"
 #include "gp_Mat.hxx"
 #include "Standard_ConstructionError.hxx"
-#include "Standard_OStream.hxx"
+#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_OutOfRange.hxx"
-#include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN
 
@@ -80,8 +79,8 @@ public:
   Standard_Real Y() const { return y; }
   Standard_Real Z() const { return z; }
 
-  //! The Euclidean length sqrt(X*X + Y*Y + Z*Z), no scaling (overflows to inf beyond ~1e154).
-  Standard_Real Modulus() const { return sqrt(SquareModulus()); }
+  //! The Euclidean length __builtin_sqrt(X*X + Y*Y + Z*Z), no scaling (overflows to inf beyond ~1e154).
+  Standard_Real Modulus() const { return __builtin_sqrt(SquareModulus()); }
 
   //! X*X + Y*Y + Z*Z.
   Standard_Real SquareModulus() const { return x * x + y * y + z * z; }
@@ -347,7 +346,7 @@ inline void gp_XYZ::Cross(const gp_XYZ& theRight)
 
 inline Standard_Real gp_XYZ::CrossMagnitude(const gp_XYZ& theRight) const
 {
-  return sqrt(CrossSquareMagnitude(theRight));
+  return __builtin_sqrt(CrossSquareMagnitude(theRight));
 }
 
 inline Standard_Real gp_XYZ::CrossSquareMagnitude(const gp_XYZ& theRight) const

@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ostream>
+#include <sstream>
+#include <string>
 #include <typeinfo>
 #include <vector>
 
@@ -27,10 +30,28 @@ std::string className(const Standard_Failure& theFailure)
   return aColon == std::string::npos ? aName : aName.substr(aColon + 2);
 }
 
-std::string textOrEmpty(const char* theText)
+//! An owned copy of theText (new[]), or null when theText is null or empty: null stands for "".
+char* copyText(const char* theText)
 {
-  return theText != nullptr ? std::string(theText) : std::string();
+  if (theText == nullptr || *theText == '\0')
+  {
+    return nullptr;
+  }
+  const size_t aSize = std::strlen(theText) + 1;
+  char* aCopy = new char[aSize];
+  std::memcpy(aCopy, theText, aSize);
+  return aCopy;
 }
+
+//! Replaces the owned text theSlot by a copy of theText (theText may point into theSlot's own text).
+void replaceText(char*& theSlot, const char* theText)
+{
+  char* aCopy = copyText(theText);
+  delete[] theSlot;
+  theSlot = aCopy;
+}
+
+const char* textOf(const char* theOwned) { return theOwned != nullptr ? theOwned : ""; }
 
 //! Frames recorded into the stack text of each new failure; 0 (the default) records none.
 std::atomic<int> THE_STACK_FRAMES(0);
@@ -39,12 +60,12 @@ std::atomic<int> THE_STACK_FRAMES(0);
 const int THE_OWN_FRAMES = 2;
 
 //! The caller's backtrace framed as OCCT frames it, or nothing when recording is off.
-std::string recordedStack()
+char* recordedStack()
 {
   const int aWanted = THE_STACK_FRAMES.load();
   if (aWanted <= 0)
   {
-    return std::string();
+    return nullptr;
   }
   std::vector<void*> aFrames(static_cast<size_t>(aWanted + THE_OWN_FRAMES));
   const int aCount = backtrace(aFrames.data(), static_cast<int>(aFrames.size()));
@@ -56,65 +77,74 @@ std::string recordedStack()
     aText += aSymbols != nullptr ? aSymbols[i] : "?";
   }
   std::free(aSymbols);
-  return aText + "\n=============";
+  aText += "\n=============";
+  return copyText(aText.c_str());
 }
 } // namespace
 
 Standard_Failure::Standard_Failure()
-    : myStackTrace(recordedStack())
+    : myMessage(nullptr),
+      myStackTrace(recordedStack())
 {
 }
 
 Standard_Failure::Standard_Failure(const Standard_Failure& theOther)
     : Standard_Transient(theOther),
-      myMessage(theOther.myMessage),
-      myStackTrace(theOther.myStackTrace)
+      myMessage(copyText(theOther.myMessage)),
+      myStackTrace(copyText(theOther.myStackTrace))
 {
 }
 
 Standard_Failure::Standard_Failure(const Standard_CString theDesc)
-    : myMessage(textOrEmpty(theDesc)),
+    : myMessage(copyText(theDesc)),
       myStackTrace(recordedStack())
 {
 }
 
 Standard_Failure::Standard_Failure(const Standard_CString theDesc, const Standard_CString theStackTrace)
-    : myMessage(textOrEmpty(theDesc)),
-      myStackTrace(textOrEmpty(theStackTrace))
+    : myMessage(copyText(theDesc)),
+      myStackTrace(copyText(theStackTrace))
 {
 }
 
 Standard_Failure& Standard_Failure::operator=(const Standard_Failure& theOther)
 {
-  myMessage = theOther.myMessage;
-  myStackTrace = theOther.myStackTrace;
+  if (this != &theOther)
+  {
+    replaceText(myMessage, theOther.myMessage);
+    replaceText(myStackTrace, theOther.myStackTrace);
+  }
   return *this;
 }
 
-Standard_Failure::~Standard_Failure() {}
+Standard_Failure::~Standard_Failure()
+{
+  delete[] myMessage;
+  delete[] myStackTrace;
+}
 
 void Standard_Failure::Print(Standard_OStream& theStream) const
 {
   theStream << static_cast<const void*>(this) << " : " << className(*this);
-  if (!myMessage.empty())
+  if (myMessage != nullptr)
   {
     theStream << ": " << myMessage;
   }
-  theStream << myStackTrace;
+  theStream << textOf(myStackTrace);
 }
 
-Standard_CString Standard_Failure::GetMessageString() const { return myMessage.c_str(); }
+Standard_CString Standard_Failure::GetMessageString() const { return textOf(myMessage); }
 
 void Standard_Failure::SetMessageString(const Standard_CString theMessage)
 {
-  myMessage = textOrEmpty(theMessage);
+  replaceText(myMessage, theMessage);
 }
 
-Standard_CString Standard_Failure::GetStackString() const { return myStackTrace.c_str(); }
+Standard_CString Standard_Failure::GetStackString() const { return textOf(myStackTrace); }
 
 void Standard_Failure::SetStackString(const Standard_CString theStack)
 {
-  myStackTrace = textOrEmpty(theStack);
+  replaceText(myStackTrace, theStack);
 }
 
 void Standard_Failure::Reraise() { Throw(); }

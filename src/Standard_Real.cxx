@@ -6,6 +6,7 @@
 
 #include "Standard_Real.hxx"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 

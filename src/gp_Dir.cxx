@@ -10,6 +10,8 @@
 #include "TKMathLite_Json.hxx"
 #include "TKMathLite_Reflect.hxx"
 
+#include <cmath>
+
 TKMATHLITE_NS_BEGIN
 
 namespace

@@ -36,3 +36,16 @@ add_executable(tkml_headers_cxx11 ${TKMATHLITE_CXX11_TU})
 set_target_properties(tkml_headers_cxx11 PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
 target_link_libraries(tkml_headers_cxx11 PRIVATE TKMathLite::TKMathLite)
 add_test(NAME headers.compile_as_cxx11 COMMAND tkml_headers_cxx11)
+
+# What the headers take from the standard library: the gp headers alone stay light, and with
+# TKMATHLITE_OCCT_STD_INCLUDES user code that leaned on OCCT's includes builds unchanged.
+add_executable(tkml_std_includes_light TKMathLite_StdIncludes_light.cxx)
+target_compile_options(tkml_std_includes_light PRIVATE ${TKMATHLITE_FP_FLAGS})
+target_link_libraries(tkml_std_includes_light PRIVATE TKMathLite::TKMathLite)
+add_test(NAME headers.std_includes_light COMMAND tkml_std_includes_light)
+add_executable(tkml_std_includes_occt TKMathLite_StdIncludes_occt.cxx)
+target_compile_definitions(tkml_std_includes_occt PRIVATE TKMATHLITE_OCCT_STD_INCLUDES)
+target_compile_options(tkml_std_includes_occt PRIVATE ${TKMATHLITE_FP_FLAGS})
+target_link_libraries(tkml_std_includes_occt PRIVATE TKMathLite::TKMathLite)
+add_test(NAME headers.std_includes_occt COMMAND tkml_std_includes_occt)
+set_tests_properties(headers.std_includes_occt PROPERTIES PASS_REGULAR_EXPRESSION "translation length 5")

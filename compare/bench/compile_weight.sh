@@ -6,8 +6,9 @@
 # Parses (g++ -fsyntax-only, the build's flags: -std=c++17 -O3 -DNDEBUG -ffp-contract=off) one file
 # that includes gp_Quaternion.hxx and gp_Trsf.hxx and uses both, once with OCCT's headers and once with
 # ours, and reports user+system CPU time and peak memory from /usr/bin/time -v (Debian package `time`).
-# For the "what dominates" question it also measures an empty file (the compiler's own floor) and each
-# standard header our headers pull in, on its own.
+# It also parses the file with -DTKMATHLITE_OCCT_STD_INCLUDES (our headers then include the standard
+# headers OCCT's include), gives the ratios above the compiler's own floor (an empty file), and, for the
+# "what dominates" question, measures each standard header on its own.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -54,16 +55,24 @@ measure()
 echo "== parse cost, smallest of $runs runs (g++ $(g++ -dumpfullversion), ${flags[*]})"
 measure "OCCT headers" "$work/user.cxx" -I "$occt_inc"
 measure "TKMath-lite headers" "$work/user.cxx" -I "$root/inc"
-awk -v oc="$cpu_OCCT_headers" -v om="$mem_OCCT_headers" -v tc="$cpu_TKMath_lite_headers" -v tm="$mem_TKMath_lite_headers" 'BEGIN {
-  printf "ours / OCCT: CPU %.2f, memory %.2f (target: <= 0.25 each)\n", tc / oc, tm / om }'
+measure "TKMath-lite, OCCT std includes" "$work/user.cxx" -I "$root/inc" -DTKMATHLITE_OCCT_STD_INCLUDES
+measure "empty file (compiler floor)" "$work/empty.cxx"
+awk -v oc="$cpu_OCCT_headers" -v om="$mem_OCCT_headers" -v tc="$cpu_TKMath_lite_headers" -v tm="$mem_TKMath_lite_headers" \
+    -v fc="$cpu_empty_file__compiler_floor_" -v fm="$mem_empty_file__compiler_floor_" \
+    -v sc="$cpu_TKMath_lite__OCCT_std_includes" -v sm="$mem_TKMath_lite__OCCT_std_includes" 'BEGIN {
+  printf "ours / OCCT: CPU %.2f, memory %.2f (target: <= 0.25 each)\n", tc / oc, tm / om
+  printf "above the empty file: CPU %.2f, memory %.2f\n", (tc - fc) / (oc - fc), (tm - fm) / (om - fm)
+  printf "with TKMATHLITE_OCCT_STD_INCLUDES: CPU %.2f, memory %.2f\n", sc / oc, sm / om }'
 
 echo "== what it is made of"
-measure "empty file (compiler floor)" "$work/empty.cxx"
-for header in cmath string sstream iostream fstream iomanip type_traits iosfwd; do
+for header in iosfwd cmath string sstream iostream fstream iomanip type_traits; do
   printf '#include <%s>\n' "$header" > "$work/h_$header.cxx"
   measure "<$header> alone" "$work/h_$header.cxx"
 done
-printf '#include <fstream>\n#include <iomanip>\n#include <iostream>\n#include <sstream>\n#include <string>\n#include <cmath>\n#include <type_traits>\n' > "$work/h_all.cxx"
-measure "all the std headers ours include" "$work/h_all.cxx"
-echo "our headers reach these standard headers directly:"
-grep -ho '#include <[^>]*>' "$root"/inc/*.hxx "$root"/inc/*.h | sort | uniq -c | sort -rn | sed 's/^/  /'
+printf '#include <iosfwd>\n#include <stddef.h>\n#include <time.h>\n#include <stdint.h>\n#include <inttypes.h>\n#include <float.h>\n#include <limits.h>\n' > "$work/h_all.cxx"
+measure "the std headers ours include" "$work/h_all.cxx"
+echo "standard headers our headers include, for that file (g++ -H, first level below inc/):"
+g++ "${flags[@]}" -H -I "$root/inc" "$work/user.cxx" 2>&1 >/dev/null \
+  | awk -v inc="$root/inc/" '/^\.+ / { depth = length($1); if (index($2, inc) == 1) { ours[depth] = 1 }
+                                        else if (depth == 1 || ours[depth - 1]) { print "  " $2 }
+                                        if (index($2, inc) != 1) { ours[depth] = 0 } }' | sort -u

@@ -1,0 +1,110 @@
+// TKMath-lite unit tests: what the public headers take from the standard library.
+//
+// Our header comes first, so that its M_ constants are the ones defined here; they are read, dropped, and
+// glibc's <math.h> then defines its own, which must have the same values.
+#include <TKMathLite_StdIncludes.hxx>
+
+namespace
+{
+const double THE_OURS[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,  M_LN10,     M_PI,     M_PI_2,
+                           M_PI_4, M_1_PI,  M_2_PI,   M_2_SQRTPI, M_SQRT2, M_SQRT1_2};
+}
+
+#undef M_E
+#undef M_LOG2E
+#undef M_LOG10E
+#undef M_LN2
+#undef M_LN10
+#undef M_PI
+#undef M_PI_2
+#undef M_PI_4
+#undef M_1_PI
+#undef M_2_PI
+#undef M_2_SQRTPI
+#undef M_SQRT2
+#undef M_SQRT1_2
+#include <math.h>
+
+#include <Standard_Integer.hxx>
+
+#include <gtest/gtest.h>
+
+#include <type_traits>
+
+#include "TestUlp.hxx"
+
+namespace
+{
+
+TEST(TKMathLite_StdIncludes, MathConstantsAreGlibcs)
+{
+  const double aGlibc[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,  M_LN10,     M_PI,     M_PI_2,
+                           M_PI_4, M_1_PI,  M_2_PI,   M_2_SQRTPI, M_SQRT2, M_SQRT1_2};
+  static_assert(sizeof(aGlibc) == sizeof(THE_OURS), "one value each");
+  for (size_t i = 0; i < sizeof(aGlibc) / sizeof(aGlibc[0]); ++i)
+  {
+    EXPECT_SAME_BITS(THE_OURS[i], aGlibc[i]) << "constant #" << i;
+  }
+}
+
+//! Our integer trait must say what std::is_integral says, bool aside.
+template <typename TheType>
+constexpr bool agreesWithStd()
+{
+  return TKMathLite_Traits::IsInteger<TheType>::value
+      == (std::is_integral<TheType>::value && !std::is_same<typename std::remove_cv<TheType>::type, bool>::value);
+}
+
+#define TKML_CHECK_TRAIT(theType)                                                           \
+  static_assert(agreesWithStd<theType>(), "IsInteger disagrees with std for " #theType);     \
+  static_assert(agreesWithStd<const theType>(), "IsInteger disagrees with std for const " #theType); \
+  static_assert(agreesWithStd<volatile theType>(), "IsInteger disagrees with std for volatile " #theType);
+
+enum THE_ENUM
+{
+  THE_ENUM_VALUE
+};
+enum class THE_SCOPED_ENUM
+{
+  Value
+};
+
+TKML_CHECK_TRAIT(bool)
+TKML_CHECK_TRAIT(char)
+TKML_CHECK_TRAIT(signed char)
+TKML_CHECK_TRAIT(unsigned char)
+TKML_CHECK_TRAIT(wchar_t)
+TKML_CHECK_TRAIT(char16_t)
+TKML_CHECK_TRAIT(char32_t)
+TKML_CHECK_TRAIT(short)
+TKML_CHECK_TRAIT(unsigned short)
+TKML_CHECK_TRAIT(int)
+TKML_CHECK_TRAIT(unsigned int)
+TKML_CHECK_TRAIT(long)
+TKML_CHECK_TRAIT(unsigned long)
+TKML_CHECK_TRAIT(long long)
+TKML_CHECK_TRAIT(unsigned long long)
+TKML_CHECK_TRAIT(float)
+TKML_CHECK_TRAIT(double)
+TKML_CHECK_TRAIT(long double)
+TKML_CHECK_TRAIT(int*)
+TKML_CHECK_TRAIT(THE_ENUM)
+TKML_CHECK_TRAIT(THE_SCOPED_ENUM)
+#if defined(__SIZEOF_INT128__)
+TKML_CHECK_TRAIT(__int128)
+TKML_CHECK_TRAIT(unsigned __int128)
+#endif
+#if defined(__cpp_char8_t)
+TKML_CHECK_TRAIT(char8_t)
+#endif
+static_assert(agreesWithStd<int&>(), "references are not integers, for either");
+
+TEST(TKMathLite_StdIncludes, IntegerHashCodeTakesEveryIntegerType)
+{
+  // Masked with the sign bit dropped, modulo 10, plus 1, whatever the integer type.
+  EXPECT_EQ(IntegerHashCode(static_cast<short>(-3), static_cast<short>(0x7fff), 10), (0x7ffd % 10) + 1);
+  EXPECT_EQ(IntegerHashCode(static_cast<unsigned char>(200), static_cast<unsigned char>(0xff), 7), 200 % 7 + 1);
+  EXPECT_EQ(IntegerHashCode(123456789012345LL, 0x7fffffffffffffffLL, 1000), 345 + 1);
+}
+
+} // namespace
