@@ -65,6 +65,22 @@ inline testing::AssertionResult withinUlps(double theExpected, double theActual,
   return testing::AssertionFailure() << "expected " << hex(theExpected) << ", got " << hex(theActual) << ", "
                                      << aDistance << " ulp (allowed " << theMaxUlps << ")";
 }
+
+//! Success when the three coordinates of theValue (anything with Coord(1..3)) are the given bits.
+template <class TheCoords>
+testing::AssertionResult sameCoords(const TheCoords& theValue, double theX, double theY, double theZ)
+{
+  const double anExpected[3] = {theX, theY, theZ};
+  for (int i = 0; i < 3; ++i)
+  {
+    const testing::AssertionResult aResult = sameBits(anExpected[i], theValue.Coord(i + 1));
+    if (!aResult)
+    {
+      return testing::AssertionFailure() << "coordinate " << (i + 1) << ": " << aResult.message();
+    }
+  }
+  return testing::AssertionSuccess();
+}
 } // namespace tkml_test
 
 //! Bit-exact equality of two doubles, with hex values and the ULP distance on failure.

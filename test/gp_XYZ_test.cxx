@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <climits>
 #include <cmath>
@@ -21,24 +23,10 @@ namespace
 const double kInf = std::numeric_limits<double>::infinity();
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-//! The value in C99 hex notation, for failure messages.
-std::string hex(const double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
-  return aBuffer;
-}
-
-//! Exact, bit-level equality of each coordinate (so -0 differs from +0), with hex in the message.
+//! Bit equality of the three coordinates (-0 differs from +0; any NaN matches any NaN).
 void expectBits(const gp_XYZ& theV, const double theX, const double theY, const double theZ)
 {
-  const double anExpected[3] = {theX, theY, theZ};
-  for (int i = 0; i < 3; ++i)
-  {
-    const double aGot = theV.Coord(i + 1);
-    EXPECT_TRUE(std::memcmp(&aGot, &anExpected[i], sizeof(double)) == 0)
-        << "coordinate " << (i + 1) << ": expected " << hex(anExpected[i]) << ", got " << hex(aGot);
-  }
+  EXPECT_TRUE(tkml_test::sameCoords(theV, theX, theY, theZ));
 }
 } // namespace
 
