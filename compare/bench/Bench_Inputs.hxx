@@ -31,6 +31,12 @@ struct RawInputs
   double param[kInputCount];     // in [0, 1]
   double scale[kInputCount];     // in [0.5, 2]
   int power[kInputCount];        // in [-3, 4]
+  int index[kInputCount];        // a row or column number: 1, 2, 3, 1, 2, ...
+  // Near copies, for the tolerance tests (IsEqual, IsCoaxial): by index modulo 4, two or three of each
+  // four entries pass the test and the others fail it (see rawInputs()).
+  double near[kInputCount][3];   // vec3 moved by 0, 1e-13, 3e-8 or 3e-7 in every coordinate
+  double coaxLoc[kInputCount][3];  // with coaxDir: an axis to test against the one through vec2 along unit
+  double coaxDir[kInputCount][3];
 };
 
 //! A fixed 64-bit LCG: the same numbers on every run and every machine.
@@ -114,6 +120,44 @@ inline const RawInputs& rawInputs()
       anIn->param[i] = aGen.uniform(0.0, 1.0);
       anIn->scale[i] = aGen.uniform(0.5, 2.0);
       anIn->power[i] = static_cast<int>(i % 8) - 3;
+    }
+    // Filled after the others from a generator of their own, so that adding them left the numbers
+    // above, and thus the inputs of the older cases, unchanged.
+    Lcg aNearGen(20240519);
+    const double kOffsets[4] = {0.0, 1e-13, 3e-8, 3e-7};
+    for (std::size_t i = 0; i < kInputCount; ++i)
+    {
+      anIn->index[i] = static_cast<int>(i % 3) + 1;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double aSign = aNearGen.uniform(-1.0, 1.0) < 0.0 ? -1.0 : 1.0;
+        anIn->near[i][c] = anIn->vec3[i][c] + aSign * kOffsets[i % 4];
+      }
+      // 0: the same line, located elsewhere along it (coaxial); 1: the same, direction turned by about
+      // 1e-14 rad (coaxial at 1e-12); 2: moved 1e-5 off the line (not at 1e-7); 3: the opposite
+      // direction (not coaxial).
+      const double* aP = anIn->vec2[i];
+      const double* aD = anIn->unit[i];
+      const double* aSide = anIn->unit2[i];
+      const double aShift = aNearGen.uniform(-5.0, 5.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        anIn->coaxLoc[i][c] = aP[c] + aShift * aD[c];
+        anIn->coaxDir[i][c] = aD[c];
+      }
+      switch (i % 4)
+      {
+        case 1:
+          for (int c = 0; c < 3; ++c) anIn->coaxDir[i][c] += 1e-14 * aSide[c];
+          break;
+        case 2:
+          for (int c = 0; c < 3; ++c) anIn->coaxLoc[i][c] = aP[c] + 1e-5 * aSide[c];
+          break;
+        case 3:
+          for (int c = 0; c < 3; ++c) anIn->coaxDir[i][c] = -aD[c];
+          break;
+        default: break;
+      }
     }
     return anIn;
   }();

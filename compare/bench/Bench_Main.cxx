@@ -5,7 +5,8 @@
 //   tkml_bench --icount=N                 N calls of every case, for valgrind --tool=callgrind
 //                                         --collect-atstart=no (collection is switched on around
 //                                         each case's driver only, after a warm-up)
-//   tkml_bench --list                     one line per member: case id, tab, member name
+//   tkml_bench --list                     one line per member: case id, member name and group,
+//                                         separated by tabs
 
 #include <benchmark/benchmark.h>
 
@@ -68,13 +69,22 @@ int main(int theArgc, char** theArgv)
       std::fprintf(stderr, "member %s is benchmarked on one side only\n", aPair.member.c_str());
       return 2;
     }
+    if (aPair.side[0]->group != aPair.side[1]->group)
+    {
+      std::fprintf(stderr, "member %s is in group %s on one side, %s on the other\n", aPair.member.c_str(),
+                   aPair.side[0]->group.c_str(), aPair.side[1]->group.c_str());
+      return 2;
+    }
   }
 
   for (int anArg = 1; anArg < theArgc; ++anArg)
   {
     if (std::strcmp(theArgv[anArg], "--list") == 0)
     {
-      for (const Pair& aPair : aPairs) std::printf("%s\t%s\n", aPair.side[0]->id.c_str(), aPair.member.c_str());
+      for (const Pair& aPair : aPairs)
+      {
+        std::printf("%s\t%s\t%s\n", aPair.side[0]->id.c_str(), aPair.member.c_str(), aPair.side[0]->group.c_str());
+      }
       return 0;
     }
     if (std::strncmp(theArgv[anArg], "--icount=", 9) == 0)

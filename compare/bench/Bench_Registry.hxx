@@ -26,6 +26,7 @@ struct CaseEntry
 {
   std::string id;                           //!< the case's identifier, e.g. "Quat_SetMatrix"
   std::string member;                       //!< e.g. "gp_Quaternion::SetMatrix"
+  std::string group;                        //!< "core" or "coverage", see Bench_Cases.cxx
   Side side;
   void (*timed)(benchmark::State&);          //!< Google Benchmark body
   void (*drive)(std::size_t);                //!< N calls, for instruction counting
@@ -39,10 +40,10 @@ inline std::vector<CaseEntry>& registry()
 
 struct Registrar
 {
-  Registrar(const char* theId, const char* theMember, Side theSide, void (*theTimed)(benchmark::State&),
-            void (*theDrive)(std::size_t))
+  Registrar(const char* theId, const char* theMember, const char* theGroup, Side theSide,
+            void (*theTimed)(benchmark::State&), void (*theDrive)(std::size_t))
   {
-    registry().push_back(CaseEntry{theId, theMember, theSide, theTimed, theDrive});
+    registry().push_back(CaseEntry{theId, theMember, theGroup, theSide, theTimed, theDrive});
   }
 };
 

@@ -1,8 +1,9 @@
 # Benchmarks: every member OCCT compiles out of line (and the hot inline products), the real OCCT and
-# the clone timed side by side in one binary.
+# the clone timed side by side in one binary per group of cases (tkml_bench: "core",
+# tkml_bench_coverage: "coverage").
 #
-# Bench_Cases.cxx is compiled twice, as the comparison cases are: against OCCT's headers (side "occt")
-# and against inc/ with the clone in namespace tkml (side "clone"). The clone's sources are compiled
+# Bench_Cases.cxx is compiled twice per group, as the comparison cases are: against OCCT's headers (side
+# "occt") and against inc/ with the clone in namespace tkml (side "clone"). The clone's sources are compiled
 # a third time into that namespace, with exactly the compile options and link-time optimisation of the
 # shipped TKMathLite target, so the clone side measures what a user of libTKMathLite.a gets.
 find_package(benchmark CONFIG QUIET)
@@ -27,22 +28,36 @@ target_compile_definitions(tkml_bench_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${T
 target_compile_options(tkml_bench_clone_lib PRIVATE ${TKML_BENCH_LIB_OPTIONS})
 set_target_properties(tkml_bench_clone_lib PROPERTIES INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})
 
-# The benchmark bodies, once per side. User code is compiled as a user would: -O3 (Release), no FMA,
-# and link-time optimisation when the library ships with it (OCCT's side cannot profit: its members
-# live in libTKMath.so).
-add_library(tkml_bench_occt OBJECT Bench_Cases.cxx)
-target_include_directories(tkml_bench_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(tkml_bench_occt PRIVATE BENCH_SIDE_OCCT)
-target_compile_options(tkml_bench_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
-target_link_libraries(tkml_bench_occt PRIVATE benchmark::benchmark)
+# The benchmark bodies, once per side and group: tkml_bench holds the "core" cases, tkml_bench_coverage
+# the "coverage" ones (Bench_Cases.cxx says why they are apart). User code is compiled as a user would:
+# -O3 (Release), no FMA, and link-time optimisation when the library ships with it (OCCT's side cannot
+# profit: its members live in libTKMath.so).
+foreach(TKML_BENCH_GROUP core coverage)
+  if(TKML_BENCH_GROUP STREQUAL "core")
+    set(TKML_BENCH_EXE tkml_bench)
+    set(TKML_BENCH_GROUP_DEFINE BENCH_GROUP_CORE)
+  else()
+    set(TKML_BENCH_EXE tkml_bench_coverage)
+    set(TKML_BENCH_GROUP_DEFINE BENCH_GROUP_COVERAGE)
+  endif()
 
-add_library(tkml_bench_clone OBJECT Bench_Cases.cxx)
-target_include_directories(tkml_bench_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
-target_compile_definitions(tkml_bench_clone PRIVATE BENCH_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
-target_compile_options(tkml_bench_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
-target_link_libraries(tkml_bench_clone PRIVATE benchmark::benchmark)
+  add_library(${TKML_BENCH_EXE}_occt OBJECT Bench_Cases.cxx)
+  target_include_directories(${TKML_BENCH_EXE}_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
+  target_compile_definitions(${TKML_BENCH_EXE}_occt PRIVATE BENCH_SIDE_OCCT ${TKML_BENCH_GROUP_DEFINE})
+  target_compile_options(${TKML_BENCH_EXE}_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
+  target_link_libraries(${TKML_BENCH_EXE}_occt PRIVATE benchmark::benchmark)
 
-add_executable(tkml_bench Bench_Main.cxx $<TARGET_OBJECTS:tkml_bench_occt> $<TARGET_OBJECTS:tkml_bench_clone>)
-target_include_directories(tkml_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tkml_bench PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
-set_target_properties(tkml_bench_occt tkml_bench_clone tkml_bench PROPERTIES INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})
+  add_library(${TKML_BENCH_EXE}_clone OBJECT Bench_Cases.cxx)
+  target_include_directories(${TKML_BENCH_EXE}_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
+  target_compile_definitions(${TKML_BENCH_EXE}_clone PRIVATE BENCH_SIDE_CLONE ${TKML_BENCH_GROUP_DEFINE}
+                             TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
+  target_compile_options(${TKML_BENCH_EXE}_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
+  target_link_libraries(${TKML_BENCH_EXE}_clone PRIVATE benchmark::benchmark)
+
+  add_executable(${TKML_BENCH_EXE} Bench_Main.cxx $<TARGET_OBJECTS:${TKML_BENCH_EXE}_occt>
+                 $<TARGET_OBJECTS:${TKML_BENCH_EXE}_clone>)
+  target_include_directories(${TKML_BENCH_EXE} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${TKML_BENCH_EXE} PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
+  set_target_properties(${TKML_BENCH_EXE}_occt ${TKML_BENCH_EXE}_clone ${TKML_BENCH_EXE} PROPERTIES
+                        INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})
+endforeach()
