@@ -10,7 +10,7 @@
   #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)
 #else
   #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) throw Standard_ConstructionError(MESSAGE);
+    if (CONDITION) TKMathLite_ThrowFailure<Standard_ConstructionError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -32,6 +32,23 @@
 
 #define IMPLEMENT_STANDARD_EXCEPTION(theClass)
 
+#if defined(__GNUC__)
+  #define TKMATHLITE_COLD_NOINLINE __attribute__((noinline, cold))
+#else
+  #define TKMATHLITE_COLD_NOINLINE
+#endif
+
+TKMATHLITE_NS_BEGIN
+//! Throws a TheFailure with theMessage. The _Raise_if checks of the inline members call this instead of
+//! building and throwing the exception in place: the check then costs a comparison and a call on a cold
+//! path, and the member stays small enough for the compiler to inline it where it is used.
+template <class TheFailure>
+[[noreturn]] TKMATHLITE_COLD_NOINLINE void TKMathLite_ThrowFailure(const Standard_CString theMessage)
+{
+  throw TheFailure(theMessage);
+}
+TKMATHLITE_NS_END
+
 //! Nothing to declare: handles are not part of this library.
 #define DEFINE_STANDARD_HANDLE(theClass, theBase)
 

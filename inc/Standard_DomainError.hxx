@@ -10,7 +10,7 @@
   #define Standard_DomainError_Raise_if(CONDITION, MESSAGE)
 #else
   #define Standard_DomainError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) throw Standard_DomainError(MESSAGE);
+    if (CONDITION) TKMathLite_ThrowFailure<Standard_DomainError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

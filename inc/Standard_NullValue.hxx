@@ -10,7 +10,7 @@
   #define Standard_NullValue_Raise_if(CONDITION, MESSAGE)
 #else
   #define Standard_NullValue_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) throw Standard_NullValue(MESSAGE);
+    if (CONDITION) TKMathLite_ThrowFailure<Standard_NullValue>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

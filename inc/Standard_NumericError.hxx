@@ -10,7 +10,7 @@
   #define Standard_NumericError_Raise_if(CONDITION, MESSAGE)
 #else
   #define Standard_NumericError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) throw Standard_NumericError(MESSAGE);
+    if (CONDITION) TKMathLite_ThrowFailure<Standard_NumericError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -10,7 +10,7 @@
   #define Standard_RangeError_Raise_if(CONDITION, MESSAGE)
 #else
   #define Standard_RangeError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) throw Standard_RangeError(MESSAGE);
+    if (CONDITION) TKMathLite_ThrowFailure<Standard_RangeError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -10,7 +10,7 @@
   #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)
 #else
   #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) throw gp_VectorWithNullMagnitude(MESSAGE);
+    if (CONDITION) TKMathLite_ThrowFailure<gp_VectorWithNullMagnitude>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

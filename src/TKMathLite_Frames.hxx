@@ -31,15 +31,32 @@ inline gp_Dir NormalTo(const gp_Dir& theV)
   const Standard_Real aAbsX = Abs(aX);
   const Standard_Real aAbsY = Abs(aY);
   const Standard_Real aAbsZ = Abs(aZ);
+  // The components are chosen first and the direction built once: with one construction the compiler
+  // inlines it, where six would each become a call writing the result to memory for the caller to read
+  // back (a store-forwarding stall).
+  Standard_Real aU, aV, aW;
   if (aAbsY <= aAbsX && aAbsY <= aAbsZ)
   {
-    return aAbsX > aAbsZ ? gp_Dir(-aZ, 0., aX) : gp_Dir(aZ, 0., -aX);
+    const bool isXLarger = aAbsX > aAbsZ;
+    aU = isXLarger ? -aZ : aZ;
+    aV = 0.;
+    aW = isXLarger ? aX : -aX;
   }
-  if (aAbsX <= aAbsY && aAbsX <= aAbsZ)
+  else if (aAbsX <= aAbsY && aAbsX <= aAbsZ)
   {
-    return aAbsY > aAbsZ ? gp_Dir(0., -aZ, aY) : gp_Dir(0., aZ, -aY);
+    const bool isYLarger = aAbsY > aAbsZ;
+    aU = 0.;
+    aV = isYLarger ? -aZ : aZ;
+    aW = isYLarger ? aY : -aY;
   }
-  return aAbsX > aAbsY ? gp_Dir(-aY, aX, 0.) : gp_Dir(aY, -aX, 0.);
+  else
+  {
+    const bool isXLarger = aAbsX > aAbsY;
+    aU = isXLarger ? -aY : aY;
+    aV = isXLarger ? aX : -aX;
+    aW = 0.;
+  }
+  return gp_Dir(aU, aV, aW);
 }
 
 //! Writes the frame's record: "Location", "Direction", "XDirection", "YDirection", in that order.

@@ -14,9 +14,12 @@ TKMATHLITE_NS_BEGIN
 gp_Ax3::gp_Ax3(const gp_Pnt& theP, const gp_Dir& theV)
     : axis(theP, theV)
 {
-  // Unlike gp_Ax2(P, V), X is kept as chosen, without a projection through theV.
-  vxdir = TKMathLite_Frames::NormalTo(theV);
-  vydir = theV.Crossed(vxdir);
+  // Unlike gp_Ax2(P, V), X is kept as chosen, without a projection through theV. Computed on locals and
+  // written once: reading back the fields just written stalls on store forwarding.
+  const gp_Dir aX = TKMathLite_Frames::NormalTo(theV);
+  const gp_Dir aY = theV.Crossed(aX);
+  vxdir = aX;
+  vydir = aY;
 }
 
 void gp_Ax3::Mirror(const gp_Pnt& theP)
