@@ -47,16 +47,21 @@ add_library(TKMathLite::TKMathLite ALIAS TKMathLite)
 target_include_directories(TKMathLite
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/inc> $<INSTALL_INTERFACE:include/tkmathlite>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(TKMathLite PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS} -Wall -Wextra)
 if(TKMATHLITE_LTO)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT TKMATHLITE_LTO_SUPPORTED LANGUAGES CXX)
+endif()
+# How the library's sources are compiled, in one place: the shipped target and every second build of the same
+# sources (the namespaced clone of the comparison suite) call this, so the suite checks the bits we ship.
+function(tkmathlite_library_build_settings theTarget)
+  target_compile_options(${theTarget} PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS} -Wall -Wextra)
   if(TKMATHLITE_LTO_SUPPORTED)
     # Fat objects: a user link without -flto still finds ordinary machine code in the archive.
-    set_target_properties(TKMathLite PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
-    target_compile_options(TKMathLite PRIVATE $<$<CXX_COMPILER_ID:GNU>:-ffat-lto-objects>)
+    set_target_properties(${theTarget} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+    target_compile_options(${theTarget} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-ffat-lto-objects>)
   endif()
-endif()
+endfunction()
+tkmathlite_library_build_settings(TKMathLite)
 set_target_properties(TKMathLite PROPERTIES OUTPUT_NAME TKMathLite)
 include(cmake/TKMathLiteInstall.cmake)
 

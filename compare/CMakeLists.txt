@@ -16,11 +16,12 @@ set(TKMATHLITE_COMPARE_USER_DEFINES "" CACHE STRING
     "Definitions (a list) for the comparison cases of both sides, e.g. No_Exception")
 file(GLOB TKML_CMP_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_compare.cxx)
 
-# The clone, namespaced, for this suite only.
+# The clone, namespaced, for this suite only, compiled exactly as the shipped TKMathLite (same options, same
+# link-time optimisation): the bits checked here are the bits users get and the benchmarks time.
 add_library(tkml_cmp_clone_lib STATIC ${TKMATHLITE_SOURCES})
 target_include_directories(tkml_cmp_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tkml_cmp_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE})
-target_compile_options(tkml_cmp_clone_lib PRIVATE ${TKMATHLITE_FP_FLAGS})
+tkmathlite_library_build_settings(tkml_cmp_clone_lib)
 
 # Side-neutral harness: registry, comparison of records, input draws.
 add_library(tkml_cmp_core OBJECT harness/Compare_Registry.cxx)
@@ -65,6 +66,14 @@ target_compile_definitions(tkml_compare_report PRIVATE TKML_MEMBERS_FILE="${TKML
 target_link_libraries(tkml_compare_report PRIVATE ${TKML_CMP_LIBS})
 add_dependencies(tkml_compare_report tkml_cmp_members)
 add_test(NAME compare.report COMMAND tkml_compare_report)
+
+# With link-time optimisation, the cases and the two programs are linked with -flto as a user of the library
+# would (and as the benchmarks are): the clone's members are then inlined into the calling code, and the suite
+# checks the bits of that code too. The fat objects of the library keep the plain link tested by the examples.
+if(TKMATHLITE_LTO_SUPPORTED)
+  set_target_properties(tkml_cmp_core tkml_cmp_occt tkml_cmp_clone tkml_compare_tests tkml_compare_report
+                        PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
 
 # The bad-input table docs/bad-inputs.md is generated from the suite: `cmake --build <dir> --target
 # tkml_bad_inputs_doc` rewrites it; the test fails while the committed table differs from a fresh one. Only in the

@@ -49,6 +49,9 @@
 #if defined(__GNUC__)
   #define Standard_UNUSED __attribute__((unused))
   #define Standard_NOINLINE __attribute__((noinline))
+  //! For the library's own small helpers on hot paths, which must inline even where the compiler's
+  //! growth budget (link-time optimisation of a large binary) would refuse.
+  #define TKMATHLITE_ALWAYS_INLINE inline __attribute__((always_inline))
   #define Standard_DEPRECATED(theMsg) __attribute__((deprecated(theMsg)))
   #define Standard_DISABLE_DEPRECATION_WARNINGS \
     _Pragma("GCC diagnostic ignored \"-Wdeprecated-declarations\"")
@@ -57,6 +60,7 @@
 #else
   #define Standard_UNUSED
   #define Standard_NOINLINE
+  #define TKMATHLITE_ALWAYS_INLINE inline
   #define Standard_DEPRECATED(theMsg)
   #define Standard_DISABLE_DEPRECATION_WARNINGS
   #define Standard_ENABLE_DEPRECATION_WARNINGS

@@ -40,7 +40,11 @@ Standard_Real angleFromSine(const Standard_Real theCos, const Standard_Real theS
 
 } // namespace
 
-Standard_Real gp_Dir::Angle(const gp_Dir& theOther) const
+// Kept out of line: gp_Vec::Angle builds its two directions for this call, and with them in memory
+// the compiler divides two coordinates at once (as in the reference, whose member is a library call);
+// inlined, all six divisions of the two normalizations run one by one, and the divider is the
+// bottleneck of that member (measured: 10% slower).
+Standard_NOINLINE Standard_Real gp_Dir::Angle(const gp_Dir& theOther) const
 {
   const Standard_Real aCos = myXYZ.Dot(theOther.myXYZ);
   if (isAcosAccurate(aCos))

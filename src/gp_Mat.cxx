@@ -46,6 +46,47 @@ inline void sinCos(const Standard_Real theAngle, Standard_Real& theSin, Standard
   theCos = std::cos(theAngle);
 #endif
 }
+
+//! The inverse of theM into theInv: the adjugate (transposed cofactors; the negated ones negate the
+//! whole difference, so equal products give -0 there) times 1 / det, det expanded along the first
+//! row and not tested at all. All nine entries are read into locals before the first is written, so
+//! theInv may be theM, and nothing written is read back.
+//! Forced inline: a link-time-optimised program can run out of inlining budget before it reaches this
+//! (the benchmark binary does), and the call would pass both matrices through memory.
+TKMATHLITE_ALWAYS_INLINE void invertEntries(const Standard_Real theM[3][3], Standard_Real theInv[3][3])
+{
+  const Standard_Real aM00 = theM[0][0];
+  const Standard_Real aM01 = theM[0][1];
+  const Standard_Real aM02 = theM[0][2];
+  const Standard_Real aM10 = theM[1][0];
+  const Standard_Real aM11 = theM[1][1];
+  const Standard_Real aM12 = theM[1][2];
+  const Standard_Real aM20 = theM[2][0];
+  const Standard_Real aM21 = theM[2][1];
+  const Standard_Real aM22 = theM[2][2];
+
+  const Standard_Real anAdj00 = aM11 * aM22 - aM12 * aM21;
+  const Standard_Real anAdj10 = -(aM10 * aM22 - aM20 * aM12);
+  const Standard_Real anAdj20 = aM10 * aM21 - aM20 * aM11;
+  const Standard_Real anAdj01 = -(aM01 * aM22 - aM21 * aM02);
+  const Standard_Real anAdj11 = aM00 * aM22 - aM20 * aM02;
+  const Standard_Real anAdj21 = -(aM00 * aM21 - aM20 * aM01);
+  const Standard_Real anAdj02 = aM01 * aM12 - aM11 * aM02;
+  const Standard_Real anAdj12 = -(aM00 * aM12 - aM10 * aM02);
+  const Standard_Real anAdj22 = aM00 * aM11 - aM01 * aM10;
+
+  const Standard_Real aDet = aM00 * anAdj00 + aM01 * anAdj10 + aM02 * anAdj20;
+  const Standard_Real aRecip = 1.0 / aDet;
+  theInv[0][0] = anAdj00 * aRecip;
+  theInv[0][1] = anAdj01 * aRecip;
+  theInv[0][2] = anAdj02 * aRecip;
+  theInv[1][0] = anAdj10 * aRecip;
+  theInv[1][1] = anAdj11 * aRecip;
+  theInv[1][2] = anAdj12 * aRecip;
+  theInv[2][0] = anAdj20 * aRecip;
+  theInv[2][1] = anAdj21 * aRecip;
+  theInv[2][2] = anAdj22 * aRecip;
+}
 } // namespace
 
 gp_Mat::gp_Mat(const gp_XYZ& theCol1, const gp_XYZ& theCol2, const gp_XYZ& theCol3)
@@ -107,28 +148,31 @@ void gp_Mat::SetDot(const gp_XYZ& theRef)
 void gp_Mat::SetRotation(const gp_XYZ& theAxis, const Standard_Real theAng)
 {
   // Rodrigues: R = I + sin(a) K + (1 - cos(a)) K^2 for the unit axis n, with K the cross matrix of
-  // n and K^2 = n n^T - I written out below. The axis is not checked (a null one gives NaN).
+  // n and K^2 = n n^T - I written out below. The axis is not checked (a null one gives NaN). Entry by
+  // entry, as SetCross, Multiply(sin), Add(identity) and Add((K^2) * versine) would leave it:
+  // ((K(i,j) sin) + I(i,j)) + P(i,j) versine, each rounded on its own. Computed in locals and written
+  // once, rather than stored after every step and read straight back.
   const Standard_Real aLength = theAxis.Modulus();
-  const gp_XYZ aUnit(theAxis.X() / aLength, theAxis.Y() / aLength, theAxis.Z() / aLength);
-  const Standard_Real aA = aUnit.X();
-  const Standard_Real aB = aUnit.Y();
-  const Standard_Real aC = aUnit.Z();
+  const Standard_Real aA = theAxis.X() / aLength;
+  const Standard_Real aB = theAxis.Y() / aLength;
+  const Standard_Real aC = theAxis.Z() / aLength;
 
   Standard_Real aSin = 0.0;
   Standard_Real aCos = 0.0;
   sinCos(theAng, aSin, aCos);
-  SetCross(aUnit);
-  Multiply(aSin);
-  gp_Mat anIdentity;
-  anIdentity.SetIdentity();
-  Add(anIdentity);
-
-  gp_Mat aSquare(-aC * aC - aB * aB, aA * aB, aA * aC,
-                 aA * aB, -aA * aA - aC * aC, aB * aC,
-                 aA * aC, aB * aC, -aA * aA - aB * aB);
   const Standard_Real aVersine = 1.0 - aCos;
-  aSquare.Multiply(aVersine);
-  Add(aSquare);
+
+  // The cross matrix has a +0 diagonal, which times sin(a) can be -0 or NaN; adding the identity's
+  // +0 off the diagonal turns a -0 there into +0.
+  myMat[0][0] = (0.0 * aSin + 1.0) + (-aC * aC - aB * aB) * aVersine;
+  myMat[0][1] = (-aC * aSin + 0.0) + (aA * aB) * aVersine;
+  myMat[0][2] = (aB * aSin + 0.0) + (aA * aC) * aVersine;
+  myMat[1][0] = (aC * aSin + 0.0) + (aA * aB) * aVersine;
+  myMat[1][1] = (0.0 * aSin + 1.0) + (-aA * aA - aC * aC) * aVersine;
+  myMat[1][2] = (-aA * aSin + 0.0) + (aB * aC) * aVersine;
+  myMat[2][0] = (-aB * aSin + 0.0) + (aA * aC) * aVersine;
+  myMat[2][1] = (aA * aSin + 0.0) + (aB * aC) * aVersine;
+  myMat[2][2] = (0.0 * aSin + 1.0) + (-aA * aA - aB * aB) * aVersine;
 }
 
 void gp_Mat::SetRow(const Standard_Integer theRow, const gp_XYZ& theValue)
@@ -169,40 +213,22 @@ gp_XYZ gp_Mat::Row(const Standard_Integer theRow) const
 
 void gp_Mat::Invert()
 {
-  const Standard_Real (*m)[3] = myMat;
-  // The adjugate (transposed cofactors); the negated ones negate the whole difference, so equal
-  // products give -0 there.
-  Standard_Real anAdj[3][3];
-  anAdj[0][0] = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  anAdj[1][0] = -(m[1][0] * m[2][2] - m[2][0] * m[1][2]);
-  anAdj[2][0] = m[1][0] * m[2][1] - m[2][0] * m[1][1];
-  anAdj[0][1] = -(m[0][1] * m[2][2] - m[2][1] * m[0][2]);
-  anAdj[1][1] = m[0][0] * m[2][2] - m[2][0] * m[0][2];
-  anAdj[2][1] = -(m[0][0] * m[2][1] - m[2][0] * m[0][1]);
-  anAdj[0][2] = m[0][1] * m[1][2] - m[1][1] * m[0][2];
-  anAdj[1][2] = -(m[0][0] * m[1][2] - m[1][0] * m[0][2]);
-  anAdj[2][2] = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-
-  // Expansion along the first row; no test of it at all.
-  const Standard_Real aDet = m[0][0] * anAdj[0][0] + m[0][1] * anAdj[1][0] + m[0][2] * anAdj[2][0];
-  const Standard_Real aRecip = 1.0 / aDet;
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] = anAdj[aRow][aCol] * aRecip;
-    }
-  }
+  invertEntries(myMat, myMat);
 }
 
 gp_Mat gp_Mat::Inverted() const
 {
-  gp_Mat anInverse(*this);
-  anInverse.Invert();
-  return anInverse;
+  // Straight into the result: no copy of this inverted in place, no null matrix written first.
+  Standard_Real anInv[3][3];
+  invertEntries(myMat, anInv);
+  return gp_Mat(anInv[0][0], anInv[0][1], anInv[0][2], anInv[1][0], anInv[1][1], anInv[1][2], anInv[2][0],
+                anInv[2][1], anInv[2][2]);
 }
 
-void gp_Mat::Power(const Standard_Integer N)
+// Kept out of line: inlined, the caller's own copy of the matrix joins the running square and the
+// product in registers, which do not hold them all; the spills cost more than the call (measured:
+// 10% more instructions than the reference, against 1% fewer out of line).
+Standard_NOINLINE void gp_Mat::Power(const Standard_Integer N)
 {
   if (N == 1)
   {

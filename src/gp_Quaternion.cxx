@@ -121,6 +121,32 @@ inline void rotationEntries(const Standard_Real theX, const Standard_Real theY, 
   theM[2][2] = 1.0 - (aXX + aYY);
 }
 
+//! Normalize() on four components held in locals, with the same steps: the norm through the checked
+//! Sqrt; below gp::Resolution() first StabilizeLength() (the zero quaternion becomes the identity) and
+//! the new norm; then every component times 1 / norm. The callers write their object once at the end,
+//! instead of storing the components and reading them straight back, which the processor cannot
+//! forward to its wider loads (a stall).
+inline void normalizeComponents(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ,
+                                Standard_Real& theW)
+{
+  Standard_Real aNorm = Sqrt(theX * theX + theY * theY + theZ * theZ + theW * theW);
+  if (aNorm < gp::Resolution())
+  {
+    gp_Quaternion aStable(theX, theY, theZ, theW);
+    aStable.StabilizeLength();
+    theX = aStable.X();
+    theY = aStable.Y();
+    theZ = aStable.Z();
+    theW = aStable.W();
+    aNorm = aStable.Norm();
+  }
+  const Standard_Real anInvNorm = 1.0 / aNorm;
+  theX *= anInvNorm;
+  theY *= anInvNorm;
+  theZ *= anInvNorm;
+  theW *= anInvNorm;
+}
+
 //! The signed angle of a rotation whose vector part has length theSinPart and scalar part theW:
 //! twice the half angle, taken on the side of w >= 0 so that the result lies in [-pi, pi].
 Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Real theW)
@@ -148,43 +174,68 @@ Standard_Boolean gp_Quaternion::IsEqual(const gp_Quaternion& theOther) const
 void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo)
 {
   // Half-way quaternion trick: (from x to, from . to) is the double rotation scaled by |from||to|;
-  // adding 1 to w after normalizing halves the angle.
-  const gp_Vec aCross = theVecFrom.Crossed(theVecTo);
-  Set(aCross.X(), aCross.Y(), aCross.Z(), theVecFrom.Dot(theVecTo));
-  Normalize();
-  myW += 1.0;
-  if (myW <= gp::Resolution())
+  // adding 1 to w after normalizing halves the angle. The components stay in locals until the end:
+  // the cross product, dot product and both normalizations are those of gp_Vec and Normalize().
+  const Standard_Real aFx = theVecFrom.X();
+  const Standard_Real aFy = theVecFrom.Y();
+  const Standard_Real aFz = theVecFrom.Z();
+  const Standard_Real aTx = theVecTo.X();
+  const Standard_Real aTy = theVecTo.Y();
+  const Standard_Real aTz = theVecTo.Z();
+  Standard_Real aX = aFy * aTz - aFz * aTy;
+  Standard_Real aY = aFz * aTx - aFx * aTz;
+  Standard_Real aZ = aFx * aTy - aFy * aTx;
+  Standard_Real aW = aFx * aTx + aFy * aTy + aFz * aTz;
+  normalizeComponents(aX, aY, aZ, aW);
+  aW += 1.0;
+  if (aW <= gp::Resolution())
   {
     // Opposite vectors: any axis orthogonal to theVecFrom will do; pick the better conditioned one.
-    const Standard_Real aFx = theVecFrom.X();
-    const Standard_Real aFy = theVecFrom.Y();
-    const Standard_Real aFz = theVecFrom.Z();
     if (aFz * aFz > aFx * aFx)
     {
-      Set(0.0, aFz, -aFy, myW);
+      aX = 0.0;
+      aY = aFz;
+      aZ = -aFy;
     }
     else
     {
-      Set(aFy, -aFx, 0.0, myW);
+      aX = aFy;
+      aY = -aFx;
+      aZ = 0.0;
     }
   }
-  Normalize();
+  normalizeComponents(aX, aY, aZ, aW);
+  Set(aX, aY, aZ, aW);
 }
 
 void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
                                 const gp_Vec& theHelpCrossVec)
 {
-  const gp_Vec aCross = theVecFrom.Crossed(theVecTo);
-  Set(aCross.X(), aCross.Y(), aCross.Z(), theVecFrom.Dot(theVecTo));
-  Normalize();
-  myW += 1.0;
-  if (myW <= gp::Resolution())
+  // As the two-vector overload, components in locals until the end.
+  const Standard_Real aFx = theVecFrom.X();
+  const Standard_Real aFy = theVecFrom.Y();
+  const Standard_Real aFz = theVecFrom.Z();
+  const Standard_Real aTx = theVecTo.X();
+  const Standard_Real aTy = theVecTo.Y();
+  const Standard_Real aTz = theVecTo.Z();
+  Standard_Real aX = aFy * aTz - aFz * aTy;
+  Standard_Real aY = aFz * aTx - aFx * aTz;
+  Standard_Real aZ = aFx * aTy - aFy * aTx;
+  Standard_Real aW = aFx * aTx + aFy * aTy + aFz * aTz;
+  normalizeComponents(aX, aY, aZ, aW);
+  aW += 1.0;
+  if (aW <= gp::Resolution())
   {
-    // Opposite vectors: the caller's helper fixes the plane of the half turn.
-    const gp_Vec anAxis = theVecFrom.Crossed(theHelpCrossVec);
-    Set(anAxis.X(), anAxis.Y(), anAxis.Z(), myW);
+    // Opposite vectors: the caller's helper fixes the plane of the half turn (from x help).
+    const Standard_Real aHx = theHelpCrossVec.X();
+    const Standard_Real aHy = theHelpCrossVec.Y();
+    const Standard_Real aHz = theHelpCrossVec.Z();
+    aX = aFy * aHz - aFz * aHy;
+    aY = aFz * aHx - aFx * aHz;
+    aZ = aFx * aHy - aFy * aHx;
   }
-  Normalize();
+  normalizeComponents(aX, aY, aZ, aW);
+  Set(aX, aY, aZ, aW);
 }
 
 void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real theAngle)
@@ -392,15 +443,14 @@ void gp_Quaternion::StabilizeLength()
 
 void gp_Quaternion::Normalize()
 {
-  Standard_Real aNorm = Norm();
-  if (aNorm < gp::Resolution())
-  {
-    // Too small to divide by safely: bring the length near 1 first (the zero quaternion becomes
-    // the identity).
-    StabilizeLength();
-    aNorm = Norm();
-  }
-  Scale(1.0 / aNorm);
+  // Too small a norm to divide by safely is first brought near 1 (the zero quaternion becomes the
+  // identity); the components are read once and written once.
+  Standard_Real aX = myX;
+  Standard_Real aY = myY;
+  Standard_Real aZ = myZ;
+  Standard_Real aW = myW;
+  normalizeComponents(aX, aY, aZ, aW);
+  Set(aX, aY, aZ, aW);
 }
 
 Standard_Real gp_Quaternion::GetRotationAngle() const

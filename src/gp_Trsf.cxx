@@ -126,6 +126,57 @@ namespace
     return productBranch(theMine, theTheirs);
   }
 
+  //! theLeft * theRight into theProd, entry (i, j) = l(i,0) r(0,j) + l(i,1) r(1,j) + l(i,2) r(2,j) as
+  //! gp_Mat::Multiply sums it. All nine products are formed before theProd is written, so theProd may
+  //! be either operand. Forced inline: the callers keep their matrices in registers, and a
+  //! link-time-optimised program can run out of inlining budget before it reaches this (the
+  //! benchmark binary does), which leaves a call with both matrices passed through memory.
+  //! The compiler reads theRight in pairs of neighbouring entries, some of them straddling 16-byte
+  //! boundaries of the object. When theRight belongs to an object the caller has just copied (in
+  //! 16-byte pieces), such a load waits until both pieces are written (a store-forwarding stall); so
+  //! callers pass a local copy of such a matrix, which is read in the object's own 16-byte pieces.
+  TKMATHLITE_ALWAYS_INLINE void multiplyEntries(const Standard_Real theLeft[3][3],
+                                                const Standard_Real theRight[3][3], Standard_Real theProd[3][3])
+  {
+    Standard_Real aProd[3][3];
+    for (int aRow = 0; aRow < 3; ++aRow)
+    {
+      for (int aCol = 0; aCol < 3; ++aCol)
+      {
+        aProd[aRow][aCol] = theLeft[aRow][0] * theRight[0][aCol] + theLeft[aRow][1] * theRight[1][aCol]
+                          + theLeft[aRow][2] * theRight[2][aCol];
+      }
+    }
+    for (int aRow = 0; aRow < 3; ++aRow)
+    {
+      for (int aCol = 0; aCol < 3; ++aCol)
+      {
+        theProd[aRow][aCol] = aProd[aRow][aCol];
+      }
+    }
+  }
+
+  //! theMatrix * theXYZ, row i = m(i,0) x + m(i,1) y + m(i,2) z as gp_XYZ::Multiplied(gp_Mat); forced
+  //! inline for the same reason as multiplyEntries.
+  TKMATHLITE_ALWAYS_INLINE gp_XYZ matrixTimes(const Standard_Real theMatrix[3][3], const gp_XYZ& theXYZ)
+  {
+    const Standard_Real aX = theXYZ.X();
+    const Standard_Real aY = theXYZ.Y();
+    const Standard_Real aZ = theXYZ.Z();
+    return gp_XYZ(theMatrix[0][0] * aX + theMatrix[0][1] * aY + theMatrix[0][2] * aZ,
+                  theMatrix[1][0] * aX + theMatrix[1][1] * aY + theMatrix[1][2] * aZ,
+                  theMatrix[2][0] * aX + theMatrix[2][1] * aY + theMatrix[2][2] * aZ);
+  }
+
+  //! The matrix with rows (theRow1, theRow2, theRow3), as gp_Mat::SetRows fills it; made here in
+  //! registers, where a call would store it for the caller to read straight back.
+  TKMATHLITE_ALWAYS_INLINE gp_Mat matrixOfRows(const gp_XYZ& theRow1, const gp_XYZ& theRow2,
+                                               const gp_XYZ& theRow3)
+  {
+    return gp_Mat(theRow1.X(), theRow1.Y(), theRow1.Z(), theRow2.X(), theRow2.Y(), theRow2.Z(), theRow3.X(),
+                  theRow3.Y(), theRow3.Z());
+  }
+
   //! Gram-Schmidt on three vectors in place: theA, then theB against theA, then theC against both.
   void orthonormalise(gp_XYZ& theA, gp_XYZ& theB, gp_XYZ& theC)
   {
@@ -141,31 +192,79 @@ namespace
 
 void gp_Trsf::SetMirror(const gp_Ax1& theA1)
 {
+  // The steps of SetDot, Multiply(-2), SetDiagonal(+1), myLoc.Multiply, Add and Multiply(-1), on locals:
+  // the fields are written once at the end instead of being stored and read straight back (a
+  // store-forwarding stall for each wide reload of narrow stores).
   const gp_XYZ& anOrigin = theA1.Location().XYZ();
   const gp_XYZ& aDir = theA1.Direction().XYZ();
+  const Standard_Real aDx = aDir.X();
+  const Standard_Real aDy = aDir.Y();
+  const Standard_Real aDz = aDir.Z();
+  const Standard_Real aPx = anOrigin.X();
+  const Standard_Real aPy = anOrigin.Y();
+  const Standard_Real aPz = anOrigin.Z();
+
+  // I - 2 d d^T, the diagonal as (-2 d_i d_i) + 1.
+  const Standard_Real aM00 = aDx * aDx * -2.0 + 1.0;
+  const Standard_Real aM11 = aDy * aDy * -2.0 + 1.0;
+  const Standard_Real aM22 = aDz * aDz * -2.0 + 1.0;
+  const Standard_Real aM01 = aDx * aDy * -2.0;
+  const Standard_Real aM02 = aDx * aDz * -2.0;
+  const Standard_Real aM12 = aDy * aDz * -2.0;
+
+  // The translation (I - 2 d d^T) p + p; the matrix stored is the negated one.
   myForm = gp_Ax1Mirror;
   myScale = 1.0;
-  myLoc = anOrigin;
-  myMatrix.SetDot(aDir);
-  myMatrix.Multiply(-2.0);
-  myMatrix.SetDiagonal(myMatrix.myMat[0][0] + 1.0, myMatrix.myMat[1][1] + 1.0, myMatrix.myMat[2][2] + 1.0);
-  myLoc.Multiply(myMatrix);
-  myLoc.Add(anOrigin);
-  myMatrix.Multiply(-1.0);
+  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx,
+                 aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
+                 aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
+  Standard_Real (*aM)[3] = myMatrix.myMat;
+  aM[0][0] = -aM00;
+  aM[0][1] = -aM01;
+  aM[0][2] = -aM02;
+  aM[1][0] = -aM01;
+  aM[1][1] = -aM11;
+  aM[1][2] = -aM12;
+  aM[2][0] = -aM02;
+  aM[2][1] = -aM12;
+  aM[2][2] = -aM22;
 }
 
 void gp_Trsf::SetMirror(const gp_Ax2& theA2)
 {
+  // SetDot, Multiply(2), SetDiagonal(-1), myLoc.Multiply and Add on locals, each field written once.
   const gp_XYZ& anOrigin = theA2.Location().XYZ();
   const gp_XYZ& aNormal = theA2.Direction().XYZ();
+  const Standard_Real aNx = aNormal.X();
+  const Standard_Real aNy = aNormal.Y();
+  const Standard_Real aNz = aNormal.Z();
+  const Standard_Real aPx = anOrigin.X();
+  const Standard_Real aPy = anOrigin.Y();
+  const Standard_Real aPz = anOrigin.Z();
+
+  // 2 n n^T - I, the diagonal as (2 n_i n_i) - 1; with the scale -1 it maps x to x - 2 (n.x) n.
+  const Standard_Real aM00 = aNx * aNx * 2.0 - 1.0;
+  const Standard_Real aM11 = aNy * aNy * 2.0 - 1.0;
+  const Standard_Real aM22 = aNz * aNz * 2.0 - 1.0;
+  const Standard_Real aM01 = aNx * aNy * 2.0;
+  const Standard_Real aM02 = aNx * aNz * 2.0;
+  const Standard_Real aM12 = aNy * aNz * 2.0;
+
   myForm = gp_Ax2Mirror;
   myScale = -1.0;
-  myLoc = anOrigin;
-  myMatrix.SetDot(aNormal);
-  myMatrix.Multiply(2.0);
-  myMatrix.SetDiagonal(myMatrix.myMat[0][0] - 1.0, myMatrix.myMat[1][1] - 1.0, myMatrix.myMat[2][2] - 1.0);
-  myLoc.Multiply(myMatrix);
-  myLoc.Add(anOrigin);
+  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx,
+                 aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
+                 aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
+  Standard_Real (*aM)[3] = myMatrix.myMat;
+  aM[0][0] = aM00;
+  aM[0][1] = aM01;
+  aM[0][2] = aM02;
+  aM[1][0] = aM01;
+  aM[1][1] = aM11;
+  aM[1][2] = aM12;
+  aM[2][0] = aM02;
+  aM[2][1] = aM12;
+  aM[2][2] = aM22;
 }
 
 void gp_Trsf::SetRotation(const gp_Ax1& theA1, const Standard_Real theAng)
@@ -243,31 +342,37 @@ void gp_Trsf::SetScale(const gp_Pnt& theP, const Standard_Real theS)
 
 void gp_Trsf::SetTransformation(const gp_Ax3& theFromSystem1, const gp_Ax3& theToSystem2)
 {
+  // The steps of SetRows, Multiply, Reverse, Add and Multiply(gp_Mat) on locals; each field is
+  // written once, none is stored and read straight back.
+  const gp_Mat aToRows = matrixOfRows(theToSystem2.XDirection().XYZ(), theToSystem2.YDirection().XYZ(),
+                                      theToSystem2.Direction().XYZ());
+  gp_XYZ aLoc = matrixTimes(aToRows.myMat, theToSystem2.Location().XYZ()).Reversed();
+  aLoc.Add(matrixTimes(aToRows.myMat, theFromSystem1.Location().XYZ()));
+  // The axes of theFromSystem1 as columns, as the column constructor places them.
+  const gp_XYZ& aFromX = theFromSystem1.XDirection().XYZ();
+  const gp_XYZ& aFromY = theFromSystem1.YDirection().XYZ();
+  const gp_XYZ& aFromZ = theFromSystem1.Direction().XYZ();
+  const gp_Mat aFromAxes(aFromX.X(), aFromY.X(), aFromZ.X(), aFromX.Y(), aFromY.Y(), aFromZ.Y(), aFromX.Z(),
+                         aFromY.Z(), aFromZ.Z());
+
   myForm = gp_CompoundTrsf;
   myScale = 1.0;
-  myMatrix.SetRows(theToSystem2.XDirection().XYZ(), theToSystem2.YDirection().XYZ(),
-                   theToSystem2.Direction().XYZ());
-  myLoc = theToSystem2.Location().XYZ();
-  myLoc.Multiply(myMatrix);
-  myLoc.Reverse();
-
-  const gp_Mat aFromAxes(theFromSystem1.XDirection().XYZ(), theFromSystem1.YDirection().XYZ(),
-                         theFromSystem1.Direction().XYZ());
-  gp_XYZ aFromOrigin = theFromSystem1.Location().XYZ();
-  aFromOrigin.Multiply(myMatrix);
-  myLoc.Add(aFromOrigin);
-  myMatrix.Multiply(aFromAxes);
+  myLoc = aLoc;
+  multiplyEntries(aToRows.myMat, aFromAxes.myMat, myMatrix.myMat);
 }
 
 void gp_Trsf::SetTransformation(const gp_Ax3& theToSystem)
 {
+  // SetRows, then the location times the matrix and negated: the translation is computed from the
+  // axes themselves, not read back from the matrix just stored.
+  const gp_XYZ& aRow1 = theToSystem.XDirection().XYZ();
+  const gp_XYZ& aRow2 = theToSystem.YDirection().XYZ();
+  const gp_XYZ& aRow3 = theToSystem.Direction().XYZ();
+  const gp_XYZ& anOrigin = theToSystem.Location().XYZ();
   myForm = gp_CompoundTrsf;
   myScale = 1.0;
-  myMatrix.SetRows(theToSystem.XDirection().XYZ(), theToSystem.YDirection().XYZ(),
-                   theToSystem.Direction().XYZ());
-  myLoc = theToSystem.Location().XYZ();
-  myLoc.Multiply(myMatrix);
-  myLoc.Reverse();
+  myLoc = gp_XYZ(aRow1.Dot(anOrigin), aRow2.Dot(anOrigin), aRow3.Dot(anOrigin)).Reversed();
+  myMatrix = matrixOfRows(aRow1, aRow2, aRow3);
 }
 
 void gp_Trsf::SetTransformation(const gp_Quaternion& R, const gp_Vec& theT)
@@ -458,16 +563,16 @@ gp_Mat gp_Trsf::VectorialPart() const
   {
     return myMatrix;
   }
-  gp_Mat aScaled = myMatrix;
   if (myForm == gp_Scale || myForm == gp_PntMirror)
   {
-    aScaled.SetDiagonal(myScale * aScaled.myMat[0][0], myScale * aScaled.myMat[1][1],
-                        myScale * aScaled.myMat[2][2]);
+    // Only the diagonal is scaled (s * m(i,i)), the other entries are kept. Built straight into the
+    // result: three entries stored into a copy would be read back across its wider stores.
+    const Standard_Real (*aM)[3] = myMatrix.myMat;
+    return gp_Mat(myScale * aM[0][0], aM[0][1], aM[0][2], aM[1][0], myScale * aM[1][1], aM[1][2], aM[2][0],
+                  aM[2][1], myScale * aM[2][2]);
   }
-  else
-  {
-    aScaled.Multiply(myScale);
-  }
+  gp_Mat aScaled = myMatrix;
+  aScaled.Multiply(myScale);
   return aScaled;
 }
 
@@ -484,22 +589,37 @@ void gp_Trsf::Invert()
   else if (myForm == gp_Scale)
   {
     checkScaleNotNull(myScale, "gp_Trsf::Invert: null scale factor");
-    myScale = 1.0 / myScale;
-    myLoc.Multiply(-myScale);
+    const Standard_Real anInvScale = 1.0 / myScale;
+    myScale = anInvScale;
+    myLoc.Multiply(-anInvScale);
   }
   else
   {
     checkScaleNotNull(myScale, "gp_Trsf::Invert: null scale factor");
-    myScale = 1.0 / myScale;
-    myMatrix.Transpose();
-    myLoc.Multiply(myMatrix);
-    myLoc.Multiply(-myScale);
+    const Standard_Real anInvScale = 1.0 / myScale;
+    // Transpose, then the translation times the transposed matrix and times -1/s: read once into
+    // locals, each field written once.
+    const Standard_Real (*aM)[3] = myMatrix.myMat;
+    const Standard_Real aM00 = aM[0][0], aM01 = aM[0][1], aM02 = aM[0][2];
+    const Standard_Real aM10 = aM[1][0], aM11 = aM[1][1], aM12 = aM[1][2];
+    const Standard_Real aM20 = aM[2][0], aM21 = aM[2][1], aM22 = aM[2][2];
+    const Standard_Real aX = myLoc.X();
+    const Standard_Real aY = myLoc.Y();
+    const Standard_Real aZ = myLoc.Z();
+    const Standard_Real aMinusInvScale = -anInvScale;
+    myScale = anInvScale;
+    myLoc.SetCoord((aM00 * aX + aM10 * aY + aM20 * aZ) * aMinusInvScale,
+                   (aM01 * aX + aM11 * aY + aM21 * aZ) * aMinusInvScale,
+                   (aM02 * aX + aM12 * aY + aM22 * aZ) * aMinusInvScale);
+    myMatrix = gp_Mat(aM00, aM10, aM20, aM01, aM11, aM21, aM02, aM12, aM22);
   }
 }
 
 void gp_Trsf::Multiply(const gp_Trsf& theT)
 {
   // Every branch reads theT's fields only before it writes the same field of this, so theT may be *this.
+  // The form is written last: its 4-byte store sits next to myScale, which a wider load would read
+  // back across it (a store-forwarding stall).
   const gp_TrsfForm aMine = myForm;
   const gp_TrsfForm aTheirs = theT.myForm;
   switch (productBranchOf(aMine, aTheirs))
@@ -508,19 +628,19 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
       break;
     case kCopyOther:
     {
-      myForm = theT.myForm;
       myScale = theT.myScale;
       myLoc = theT.myLoc;
       myMatrix = theT.myMatrix;
+      myForm = theT.myForm;
       break;
     }
     case kRotationRotation:
     {
       if (theT.myLoc.X() != 0.0 || theT.myLoc.Y() != 0.0 || theT.myLoc.Z() != 0.0)
       {
-        myLoc.Add(theT.myLoc.Multiplied(myMatrix));
+        myLoc.Add(matrixTimes(myMatrix.myMat, theT.myLoc));
       }
-      myMatrix.Multiply(theT.myMatrix);
+      multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
       break;
     }
     case kTranslationTranslation:
@@ -537,21 +657,20 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
     case kPntMirrorPntMirror:
     {
       myScale = 1.0;
-      myForm = gp_Translation;
       myLoc.Add(theT.myLoc.Reversed());
+      myForm = gp_Translation;
       break;
     }
     case kAx1MirrorAx1Mirror:
     {
+      myLoc.Add(matrixTimes(myMatrix.myMat, theT.myLoc));
+      multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
       myForm = gp_Rotation;
-      myLoc.Add(theT.myLoc.Multiplied(myMatrix));
-      myMatrix.Multiply(theT.myMatrix);
       break;
     }
     case kRotationLikeTranslation:
     {
-      gp_XYZ aShift = theT.myLoc;
-      aShift.Multiply(myMatrix);
+      gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
       if (myScale != 1.0)
       {
         aShift.Multiply(myScale);
@@ -568,61 +687,57 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
     }
     case kTranslationRotationLike:
     {
-      myForm = gp_CompoundTrsf;
       myScale = theT.myScale;
       myLoc.Add(theT.myLoc);
       myMatrix = theT.myMatrix;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kTranslationHomothety:
     {
-      myForm = theT.myForm;
       myLoc.Add(theT.myLoc);
       myScale = theT.myScale;
+      myForm = theT.myForm;
       break;
     }
     case kHomothetyHomothety:
     {
-      myForm = gp_CompoundTrsf;
       gp_XYZ aShift = theT.myLoc;
       aShift.Multiply(myScale);
       myLoc.Add(aShift);
       myScale = myScale * theT.myScale;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kRotationLikeHomothety:
     {
-      myForm = gp_CompoundTrsf;
-      gp_XYZ aShift = theT.myLoc;
+      gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
       if (myScale == 1.0)
       {
         myScale = theT.myScale;
-        aShift.Multiply(myMatrix);
       }
       else
       {
-        aShift.Multiply(myMatrix);
         aShift.Multiply(myScale);
         myScale = myScale * theT.myScale;
       }
       myLoc.Add(aShift);
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kHomothetyRotationLike:
     {
-      myForm = gp_CompoundTrsf;
       gp_XYZ aShift = theT.myLoc;
       aShift.Multiply(myScale);
       myLoc.Add(aShift);
       myScale = myScale * theT.myScale;
       myMatrix = theT.myMatrix;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kGeneral:
     {
-      myForm = gp_CompoundTrsf;
-      gp_XYZ aShift = theT.myLoc;
-      aShift.Multiply(myMatrix);
+      gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
       if (myScale != 1.0)
       {
         aShift.Multiply(myScale);
@@ -633,7 +748,8 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
         myScale = theT.myScale;
       }
       myLoc.Add(aShift);
-      myMatrix.Multiply(theT.myMatrix);
+      multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
+      myForm = gp_CompoundTrsf;
       break;
     }
   }
@@ -642,6 +758,13 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
 void gp_Trsf::PreMultiply(const gp_Trsf& theT)
 {
   // theT's fields are read where they are used: when theT is *this, later steps see the updated values.
+  // The new translation is built in a local and stored once; aTheirLocAfter is theT's translation as
+  // read once this one has become theNewLoc (theNewLoc itself when theT is this object). The form is
+  // written last, as in Multiply. This matrix, the right factor, is read through a copy (aMyMatrix):
+  // see multiplyEntries.
+  const auto aTheirLocAfter = [this, &theT](const gp_XYZ& theNewLoc) -> gp_XYZ {
+    return &theT == this ? theNewLoc : theT.myLoc;
+  };
   const gp_TrsfForm aMine = myForm;
   const gp_TrsfForm aTheirs = theT.myForm;
   switch (productBranchOf(aMine, aTheirs))
@@ -650,17 +773,19 @@ void gp_Trsf::PreMultiply(const gp_Trsf& theT)
       break;
     case kCopyOther:
     {
-      myForm = theT.myForm;
       myScale = theT.myScale;
       myLoc = theT.myLoc;
       myMatrix = theT.myMatrix;
+      myForm = theT.myForm;
       break;
     }
     case kRotationRotation:
     {
-      myLoc.Multiply(theT.myMatrix);
-      myLoc.Add(theT.myLoc);
-      myMatrix.PreMultiply(theT.myMatrix);
+      const gp_Mat aMyMatrix = myMatrix;
+      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+      aLoc.Add(aTheirLocAfter(aLoc));
+      myLoc = aLoc;
+      multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
       break;
     }
     case kTranslationTranslation:
@@ -670,25 +795,30 @@ void gp_Trsf::PreMultiply(const gp_Trsf& theT)
     }
     case kScaleScale:
     {
-      myLoc.Multiply(theT.myScale);
-      myLoc.Add(theT.myLoc);
+      gp_XYZ aLoc = myLoc;
+      aLoc.Multiply(theT.myScale);
+      aLoc.Add(aTheirLocAfter(aLoc));
+      myLoc = aLoc;
       myScale = myScale * theT.myScale;
       break;
     }
     case kPntMirrorPntMirror:
     {
       myScale = 1.0;
+      gp_XYZ aLoc = myLoc.Reversed();
+      aLoc.Add(aTheirLocAfter(aLoc));
+      myLoc = aLoc;
       myForm = gp_Translation;
-      myLoc.Reverse();
-      myLoc.Add(theT.myLoc);
       break;
     }
     case kAx1MirrorAx1Mirror:
     {
+      const gp_Mat aMyMatrix = myMatrix;
+      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+      aLoc.Add(aTheirLocAfter(aLoc));
+      myLoc = aLoc;
+      multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
       myForm = gp_Rotation;
-      myLoc.Multiply(theT.myMatrix);
-      myLoc.Add(theT.myLoc);
-      myMatrix.PreMultiply(theT.myMatrix);
       break;
     }
     case kRotationLikeTranslation:
@@ -703,79 +833,85 @@ void gp_Trsf::PreMultiply(const gp_Trsf& theT)
     }
     case kTranslationRotationLike:
     {
-      myForm = gp_CompoundTrsf;
-      myMatrix = theT.myMatrix;
-      if (theT.myScale == 1.0)
-      {
-        myLoc.Multiply(theT.myMatrix);
-      }
-      else
+      // The forms differ, so theT is not this object: its fields are read in any order.
+      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+      if (theT.myScale != 1.0)
       {
         myScale = theT.myScale;
-        myLoc.Multiply(myMatrix);
-        myLoc.Multiply(myScale);
+        aLoc.Multiply(theT.myScale);
       }
-      myLoc.Add(theT.myLoc);
+      aLoc.Add(theT.myLoc);
+      myLoc = aLoc;
+      myMatrix = theT.myMatrix;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kTranslationHomothety:
     {
-      myLoc.Multiply(theT.myScale);
-      myLoc.Add(theT.myLoc);
+      gp_XYZ aLoc = myLoc;
+      aLoc.Multiply(theT.myScale);
+      aLoc.Add(theT.myLoc);
+      myLoc = aLoc;
       myScale = theT.myScale;
       myForm = theT.myForm;
       break;
     }
     case kHomothetyHomothety:
     {
-      myForm = gp_CompoundTrsf;
-      myLoc.Multiply(theT.myScale);
-      myLoc.Add(theT.myLoc);
+      gp_XYZ aLoc = myLoc;
+      aLoc.Multiply(theT.myScale);
+      aLoc.Add(theT.myLoc);
+      myLoc = aLoc;
       myScale = myScale * theT.myScale;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kRotationLikeHomothety:
     {
-      myForm = gp_CompoundTrsf;
-      myLoc.Multiply(theT.myScale);
-      myLoc.Add(theT.myLoc);
+      gp_XYZ aLoc = myLoc;
+      aLoc.Multiply(theT.myScale);
+      aLoc.Add(theT.myLoc);
+      myLoc = aLoc;
       myScale = myScale * theT.myScale;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kHomothetyRotationLike:
     {
-      myForm = gp_CompoundTrsf;
-      myMatrix = theT.myMatrix;
-      if (theT.myScale == 1.0)
+      // The forms differ, so theT is not this object.
+      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+      if (theT.myScale != 1.0)
       {
-        myLoc.Multiply(theT.myMatrix);
-      }
-      else
-      {
-        myLoc.Multiply(myMatrix);
-        myLoc.Multiply(theT.myScale);
+        aLoc.Multiply(theT.myScale);
         myScale = theT.myScale * myScale;
       }
-      myLoc.Add(theT.myLoc);
+      aLoc.Add(theT.myLoc);
+      myLoc = aLoc;
+      myMatrix = theT.myMatrix;
+      myForm = gp_CompoundTrsf;
       break;
     }
     case kGeneral:
     {
-      myForm = gp_CompoundTrsf;
-      myLoc.Multiply(theT.myMatrix);
+      const gp_Mat aMyMatrix = myMatrix;
+      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
       if (theT.myScale != 1.0)
       {
-        myLoc.Multiply(theT.myScale);
+        aLoc.Multiply(theT.myScale);
         myScale = myScale * theT.myScale;
       }
-      myLoc.Add(theT.myLoc);
-      myMatrix.PreMultiply(theT.myMatrix);
+      aLoc.Add(aTheirLocAfter(aLoc));
+      myLoc = aLoc;
+      multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
+      myForm = gp_CompoundTrsf;
       break;
     }
   }
 }
 
-void gp_Trsf::Power(const Standard_Integer theN)
+// Kept out of line, for the reason given at gp_Mat::Power (measured otherwise: its first tests
+// inlined into the caller and the rest called, 5% more instructions than the reference, 10% slower).
+Standard_NOINLINE void gp_Trsf::Power(const Standard_Integer theN)
 {
   if (myForm == gp_Identity)
   {
@@ -853,13 +989,13 @@ void gp_Trsf::Power(const Standard_Integer theN)
       {
         if (aRemaining % 2 == 1)
         {
-          myMatrix.Multiply(aPower);
+          multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
         }
         if (aRemaining == 1)
         {
           break;
         }
-        aPower.Multiply(aPower);
+        multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
         aRemaining /= 2;
       }
     }
@@ -870,15 +1006,15 @@ void gp_Trsf::Power(const Standard_Integer theN)
       {
         if (aRemaining % 2 == 1)
         {
-          myLoc.Add(aStep.Multiplied(myMatrix));
-          myMatrix.Multiply(aPower);
+          myLoc.Add(matrixTimes(myMatrix.myMat, aStep));
+          multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
         }
         if (aRemaining == 1)
         {
           break;
         }
-        aStep.Add(aStep.Multiplied(aPower));
-        aPower.Multiply(aPower);
+        aStep.Add(matrixTimes(aPower.myMat, aStep));
+        multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
         aRemaining /= 2;
       }
     }
@@ -895,7 +1031,6 @@ void gp_Trsf::Power(const Standard_Integer theN)
   }
   else
   {
-    myForm = gp_CompoundTrsf;
     gp_XYZ aStep = myLoc;
     Standard_Real aFactor = myScale;
     gp_Mat aPower = myMatrix;
@@ -903,19 +1038,21 @@ void gp_Trsf::Power(const Standard_Integer theN)
     {
       if (aRemaining % 2 == 1)
       {
-        myLoc.Add((aStep.Multiplied(myMatrix)).Multiplied(myScale));
+        myLoc.Add(matrixTimes(myMatrix.myMat, aStep).Multiplied(myScale));
         myScale = myScale * aFactor;
-        myMatrix.Multiply(aPower);
+        multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
       }
       if (aRemaining == 1)
       {
         break;
       }
       aFactor = aFactor * aFactor;
-      aStep.Add((aStep.Multiplied(aPower)).Multiplied(aFactor));
-      aPower.Multiply(aPower);
+      aStep.Add(matrixTimes(aPower.myMat, aStep).Multiplied(aFactor));
+      multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
       aRemaining /= 2;
     }
+    // Set once the loop is done, as in Multiply.
+    myForm = gp_CompoundTrsf;
   }
 }
 
