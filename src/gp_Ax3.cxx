@@ -22,7 +22,10 @@ gp_Ax3::gp_Ax3(const gp_Pnt& theP, const gp_Dir& theV)
   vydir = aY;
 }
 
-void gp_Ax3::Mirror(const gp_Pnt& theP)
+// Kept out of line: inlined after a copy of the frame (as in Mirrored, or a caller's copy), the
+// compiler pairs the reversed components into 16-byte loads that straddle the copy's 16-byte stores,
+// which cannot be forwarded and stall; called, it reads them one by one.
+Standard_NOINLINE void gp_Ax3::Mirror(const gp_Pnt& theP)
 {
   axis.Mirror(theP);
   vxdir.Reverse();

@@ -56,25 +56,29 @@ gp_Pnt gp_Pnt::Mirrored(const gp_Ax2& theA2) const
 
 void gp_Pnt::Transform(const gp_Trsf& theT)
 {
+  // The same steps on a local copy, written back once: done in place, each step's stores were read
+  // back by the next one through memory.
+  gp_XYZ aCoord = myXYZ;
   switch (theT.Form())
   {
     case gp_Identity:
-      break;
+      return;
     case gp_Translation:
-      myXYZ.Add(theT.TranslationPart());
+      aCoord.Add(theT.TranslationPart());
       break;
     case gp_Scale:
-      myXYZ.Multiply(theT.ScaleFactor());
-      myXYZ.Add(theT.TranslationPart());
+      aCoord.Multiply(theT.ScaleFactor());
+      aCoord.Add(theT.TranslationPart());
       break;
     case gp_PntMirror:
-      myXYZ.Reverse();
-      myXYZ.Add(theT.TranslationPart());
+      aCoord.Reverse();
+      aCoord.Add(theT.TranslationPart());
       break;
     default:
-      theT.Transforms(myXYZ);
+      theT.Transforms(aCoord);
       break;
   }
+  myXYZ = aCoord;
 }
 
 void gp_Pnt::DumpJson(Standard_OStream& theOStream, Standard_Integer) const
