@@ -52,6 +52,9 @@
   //! For the library's own small helpers on hot paths, which must inline even where the compiler's
   //! growth budget (link-time optimisation of a large binary) would refuse.
   #define TKMATHLITE_ALWAYS_INLINE inline __attribute__((always_inline))
+  //! For the library's own members whose body is a few header-inline calls: inline all of them into it,
+  //! whatever budget a link-time-optimised program has left.
+  #define TKMATHLITE_FLATTEN __attribute__((flatten))
   #define Standard_DEPRECATED(theMsg) __attribute__((deprecated(theMsg)))
   #define Standard_DISABLE_DEPRECATION_WARNINGS \
     _Pragma("GCC diagnostic ignored \"-Wdeprecated-declarations\"")
@@ -61,6 +64,7 @@
   #define Standard_UNUSED
   #define Standard_NOINLINE
   #define TKMATHLITE_ALWAYS_INLINE inline
+  #define TKMATHLITE_FLATTEN
   #define Standard_DEPRECATED(theMsg)
   #define Standard_DISABLE_DEPRECATION_WARNINGS
   #define Standard_ENABLE_DEPRECATION_WARNINGS
