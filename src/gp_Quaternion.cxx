@@ -158,6 +158,24 @@ Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Rea
   return 2.0 * ATan2(theSinPart, theW);
 }
 
+//! The start of both SetRotation overloads, the half-way quaternion trick: (from x to, from . to) is the
+//! double rotation scaled by |from||to|; adding 1 to w after normalizing halves the angle. The cross
+//! product, dot product and normalization are those of gp_Vec and Normalize().
+TKMATHLITE_ALWAYS_INLINE void halfwayRotation(const Standard_Real theFx, const Standard_Real theFy,
+                                              const Standard_Real theFz, const gp_Vec& theVecTo,
+                                              Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ,
+                                              Standard_Real& theW)
+{
+  const Standard_Real aTx = theVecTo.X();
+  const Standard_Real aTy = theVecTo.Y();
+  const Standard_Real aTz = theVecTo.Z();
+  theX = theFy * aTz - theFz * aTy;
+  theY = theFz * aTx - theFx * aTz;
+  theZ = theFx * aTy - theFy * aTx;
+  theW = theFx * aTx + theFy * aTy + theFz * aTz;
+  normalizeComponents(theX, theY, theZ, theW);
+  theW += 1.0;
+}
 } // namespace
 
 Standard_Boolean gp_Quaternion::IsEqual(const gp_Quaternion& theOther) const
@@ -173,21 +191,12 @@ Standard_Boolean gp_Quaternion::IsEqual(const gp_Quaternion& theOther) const
 
 void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo)
 {
-  // Half-way quaternion trick: (from x to, from . to) is the double rotation scaled by |from||to|;
-  // adding 1 to w after normalizing halves the angle. The components stay in locals until the end:
-  // the cross product, dot product and both normalizations are those of gp_Vec and Normalize().
+  // The components stay in locals until the end (see halfwayRotation).
   const Standard_Real aFx = theVecFrom.X();
   const Standard_Real aFy = theVecFrom.Y();
   const Standard_Real aFz = theVecFrom.Z();
-  const Standard_Real aTx = theVecTo.X();
-  const Standard_Real aTy = theVecTo.Y();
-  const Standard_Real aTz = theVecTo.Z();
-  Standard_Real aX = aFy * aTz - aFz * aTy;
-  Standard_Real aY = aFz * aTx - aFx * aTz;
-  Standard_Real aZ = aFx * aTy - aFy * aTx;
-  Standard_Real aW = aFx * aTx + aFy * aTy + aFz * aTz;
-  normalizeComponents(aX, aY, aZ, aW);
-  aW += 1.0;
+  Standard_Real aX, aY, aZ, aW;
+  halfwayRotation(aFx, aFy, aFz, theVecTo, aX, aY, aZ, aW);
   if (aW <= gp::Resolution())
   {
     // Opposite vectors: any axis orthogonal to theVecFrom will do; pick the better conditioned one.
@@ -215,15 +224,8 @@ void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo
   const Standard_Real aFx = theVecFrom.X();
   const Standard_Real aFy = theVecFrom.Y();
   const Standard_Real aFz = theVecFrom.Z();
-  const Standard_Real aTx = theVecTo.X();
-  const Standard_Real aTy = theVecTo.Y();
-  const Standard_Real aTz = theVecTo.Z();
-  Standard_Real aX = aFy * aTz - aFz * aTy;
-  Standard_Real aY = aFz * aTx - aFx * aTz;
-  Standard_Real aZ = aFx * aTy - aFy * aTx;
-  Standard_Real aW = aFx * aTx + aFy * aTy + aFz * aTz;
-  normalizeComponents(aX, aY, aZ, aW);
-  aW += 1.0;
+  Standard_Real aX, aY, aZ, aW;
+  halfwayRotation(aFx, aFy, aFz, theVecTo, aX, aY, aZ, aW);
   if (aW <= gp::Resolution())
   {
     // Opposite vectors: the caller's helper fixes the plane of the half turn (from x help).
