@@ -8,6 +8,7 @@
 
 #include "gp_XYZ.hxx"
 #include "TKMathLite_Json.hxx"
+#include "TKMathLite_SinCos.hxx"
 
 #include <cmath>
 #include <math.h>
@@ -33,18 +34,6 @@ int clampedIndex(const Standard_Integer theIndex)
     return 1;
   }
   return 2;
-}
-
-//! Sine and cosine of one angle. glibc's sincos runs the very code of its sin and cos (same values,
-//! bit for bit): one call instead of two, one argument reduction for large angles. Elsewhere, two calls.
-inline void sinCos(const Standard_Real theAngle, Standard_Real& theSin, Standard_Real& theCos)
-{
-#if defined(__GLIBC__)
-  ::sincos(theAngle, &theSin, &theCos);
-#else
-  theSin = std::sin(theAngle);
-  theCos = std::cos(theAngle);
-#endif
 }
 
 //! The inverse of theM into theInv: the adjugate (transposed cofactors; the negated ones negate the
@@ -159,7 +148,7 @@ void gp_Mat::SetRotation(const gp_XYZ& theAxis, const Standard_Real theAng)
 
   Standard_Real aSin = 0.0;
   Standard_Real aCos = 0.0;
-  sinCos(theAng, aSin, aCos);
+  TKMathLite_SinCos::SinCos(theAng, aSin, aCos);
   const Standard_Real aVersine = 1.0 - aCos;
 
   // The cross matrix has a +0 diagonal, which times sin(a) can be -0 or NaN; adding the identity's

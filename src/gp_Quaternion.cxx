@@ -1,6 +1,7 @@
 // TKMath-lite: gp_Quaternion, the members compiled into the library.
 
 #include "gp_Quaternion.hxx"
+#include "TKMathLite_SinCos.hxx"
 
 #include <float.h>
 #include <math.h>
@@ -75,18 +76,6 @@ EulerScheme schemeOf(const gp_EulerSequence theOrder)
     case gp_Intrinsic_ZXZ:
     default: return EulerScheme(3, false, true, false);
   }
-}
-
-//! Sine and cosine of one angle. glibc's sincos runs the very code of its sin and cos (same values,
-//! bit for bit): one call instead of two, one argument reduction for large angles. Elsewhere, two calls.
-inline void sinCos(const Standard_Real theAngle, Standard_Real& theSin, Standard_Real& theCos)
-{
-#if defined(__GLIBC__)
-  ::sincos(theAngle, &theSin, &theCos);
-#else
-  theSin = std::sin(theAngle);
-  theCos = std::cos(theAngle);
-#endif
 }
 
 //! The rotation matrix of the quaternion (theX, theY, theZ, theW), row by row, into theM. Dividing by
@@ -246,7 +235,7 @@ void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real
   const Standard_Real aHalf = 0.5 * theAngle;
   Standard_Real aSinHalf = 0.0;
   Standard_Real aCosHalf = 0.0;
-  sinCos(aHalf, aSinHalf, aCosHalf);
+  TKMathLite_SinCos::SinCos(aHalf, aSinHalf, aCosHalf);
   Set(aUnit.X() * aSinHalf, aUnit.Y() * aSinHalf, aUnit.Z() * aSinHalf, aCosHalf);
 }
 
@@ -337,9 +326,9 @@ void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standa
   const Standard_Real aHalfH = 0.5 * aLast;
   Standard_Real aCosI = 0.0, aCosJ = 0.0, aCosH = 0.0;
   Standard_Real aSinI = 0.0, aSinJ = 0.0, aSinH = 0.0;
-  sinCos(aHalfI, aSinI, aCosI);
-  sinCos(aHalfJ, aSinJ, aCosJ);
-  sinCos(aHalfH, aSinH, aCosH);
+  TKMathLite_SinCos::SinCos(aHalfI, aSinI, aCosI);
+  TKMathLite_SinCos::SinCos(aHalfJ, aSinJ, aCosJ);
+  TKMathLite_SinCos::SinCos(aHalfH, aSinH, aCosH);
 
   const Standard_Real aCC = aCosI * aCosH;
   const Standard_Real aCS = aCosI * aSinH;
