@@ -55,6 +55,8 @@ endif()
 # sources (the namespaced clone of the comparison suite) call this, so the suite checks the bits we ship.
 function(tkmathlite_library_build_settings theTarget)
   target_compile_options(${theTarget} PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS} -Wall -Wextra)
+  # The library's own view of the headers (TKMATHLITE_CHECKED_INLINE in Standard_Macro.hxx).
+  target_compile_definitions(${theTarget} PRIVATE TKMATHLITE_BUILDING_LIBRARY)
   if(TKMATHLITE_LTO_SUPPORTED)
     # Fat objects: a user link without -flto still finds ordinary machine code in the archive.
     set_target_properties(${theTarget} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)

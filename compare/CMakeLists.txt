@@ -70,10 +70,10 @@ add_test(NAME compare.report COMMAND tkml_compare_report)
 # With link-time optimisation, the cases and the two programs are linked with -flto as a user of the library
 # would (and as the benchmarks are): the clone's members are then inlined into the calling code, and the suite
 # checks the bits of that code too. The fat objects of the library keep the plain link tested by the examples.
-# Not with user-side defines (No_Exception, ...): a -flto link merges each header-inline function into one
-# body for the whole program, so the cases' unchecked copies would replace the checked ones the library's own
-# members call, and the library would stop throwing where OCCT's compiled code does (docs/robustness.md).
-if(TKMATHLITE_LTO_SUPPORTED AND NOT TKMATHLITE_COMPARE_USER_DEFINES)
+# The same with user-side defines (No_Exception, ...): the cases' unchecked copies of the header-inline members
+# then share their symbols with the checked ones the library was compiled with, and the report shows that the
+# library's members keep their own (TKMATHLITE_CHECKED_INLINE, docs/robustness.md).
+if(TKMATHLITE_LTO_SUPPORTED)
   set_target_properties(tkml_cmp_core tkml_cmp_occt tkml_cmp_clone tkml_compare_tests tkml_compare_report
                         PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
 endif()

@@ -55,6 +55,17 @@
   //! For the library's own members whose body is a few header-inline calls: inline all of them into it,
   //! whatever budget a link-time-optimised program has left.
   #define TKMATHLITE_FLATTEN __attribute__((flatten))
+  //! For the header-inline members that can throw (a _Raise_if check in their body or in a header-inline
+  //! member they call). A user's No_Exception / No_<Class> define removes those checks from the user's copy
+  //! of each such member, while the library's compiled members must keep them, as OCCT's do. Both copies
+  //! carry the same symbol, and a link (with -flto above all) keeps one body for both, so inside the
+  //! library they are forced inline when each source file is compiled: the library's members then hold
+  //! their own checked copies, and no call of theirs is left for the user's copy to answer.
+  #ifdef TKMATHLITE_BUILDING_LIBRARY
+    #define TKMATHLITE_CHECKED_INLINE inline __attribute__((always_inline))
+  #else
+    #define TKMATHLITE_CHECKED_INLINE inline
+  #endif
   #define Standard_DEPRECATED(theMsg) __attribute__((deprecated(theMsg)))
   #define Standard_DISABLE_DEPRECATION_WARNINGS \
     _Pragma("GCC diagnostic ignored \"-Wdeprecated-declarations\"")
@@ -65,6 +76,7 @@
   #define Standard_NOINLINE
   #define TKMATHLITE_ALWAYS_INLINE inline
   #define TKMATHLITE_FLATTEN
+  #define TKMATHLITE_CHECKED_INLINE inline
   #define Standard_DEPRECATED(theMsg)
   #define Standard_DISABLE_DEPRECATION_WARNINGS
   #define Standard_ENABLE_DEPRECATION_WARNINGS

@@ -20,7 +20,7 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The axis through (0, 0, 0) along (0, 0, 1).
-  gp_Ax1()
+  TKMATHLITE_CHECKED_INLINE gp_Ax1()
       : loc(0., 0., 0.),
         vdir(0., 0., 1.)
   {

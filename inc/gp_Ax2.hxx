@@ -21,14 +21,14 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The frame at (0, 0, 0) with N = (0, 0, 1), X = (1, 0, 0), Y = (0, 1, 0).
-  gp_Ax2()
+  TKMATHLITE_CHECKED_INLINE gp_Ax2()
       : vydir(0., 1., 0.)
   {
   }
 
   //! Origin P, main direction N; X is Vx with its N component removed, renormalized.
   //! Vx along N leaves no such component: Standard_ConstructionError.
-  gp_Ax2(const gp_Pnt& P, const gp_Dir& N, const gp_Dir& Vx)
+  TKMATHLITE_CHECKED_INLINE gp_Ax2(const gp_Pnt& P, const gp_Dir& N, const gp_Dir& Vx)
       : axis(P, N),
         vydir(N),
         vxdir(N)
@@ -52,14 +52,14 @@ public:
 
   //! X becomes theVx minus its N component, renormalized; Y is then N x X.
   //! With theVx along N nothing is left to normalize: Standard_ConstructionError.
-  void SetXDirection(const gp_Dir& theVx)
+  TKMATHLITE_CHECKED_INLINE void SetXDirection(const gp_Dir& theVx)
   {
     vxdir = axis.Direction().CrossCrossed(theVx, axis.Direction());
     vydir = axis.Direction().Crossed(vxdir);
   }
 
   //! X becomes theVy x N and Y = N x X; theVy along N gives a zero cross product: Standard_ConstructionError.
-  void SetYDirection(const gp_Dir& theVy)
+  TKMATHLITE_CHECKED_INLINE void SetYDirection(const gp_Dir& theVy)
   {
     vxdir = theVy.Crossed(axis.Direction());
     vydir = (axis.Direction()).Crossed(vxdir);
@@ -114,7 +114,7 @@ public:
   Standard_NODISCARD Standard_EXPORT gp_Ax2 Mirrored(const gp_Ax2& A2) const;
 
   //! Rotates the frame by theAng radians around theA1; N is rebuilt as X x Y.
-  void Rotate(const gp_Ax1& theA1, const Standard_Real theAng)
+  TKMATHLITE_CHECKED_INLINE void Rotate(const gp_Ax1& theA1, const Standard_Real theAng)
   {
     gp_Pnt aOrigin = axis.Location();
     aOrigin.Rotate(theA1, theAng);
@@ -125,7 +125,7 @@ public:
   }
 
   //! A copy rotated by theAng radians around theA1.
-  Standard_NODISCARD gp_Ax2 Rotated(const gp_Ax1& theA1, const Standard_Real theAng) const
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Ax2 Rotated(const gp_Ax1& theA1, const Standard_Real theAng) const
   {
     gp_Ax2 aCopy = *this;
     aCopy.Rotate(theA1, theAng);
@@ -154,7 +154,7 @@ public:
   }
 
   //! Applies theT to the location, X and Y; N is rebuilt as X x Y.
-  void Transform(const gp_Trsf& theT)
+  TKMATHLITE_CHECKED_INLINE void Transform(const gp_Trsf& theT)
   {
     gp_Pnt aOrigin = axis.Location();
     aOrigin.Transform(theT);
@@ -165,7 +165,7 @@ public:
   }
 
   //! A copy transformed by theT.
-  Standard_NODISCARD gp_Ax2 Transformed(const gp_Trsf& theT) const
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Ax2 Transformed(const gp_Trsf& theT) const
   {
     gp_Ax2 aCopy = *this;
     aCopy.Transform(theT);
@@ -208,7 +208,7 @@ private:
   gp_Dir vxdir;
 };
 
-inline void gp_Ax2::SetAxis(const gp_Ax1& theA1)
+TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetAxis(const gp_Ax1& theA1)
 {
   const Standard_Real    aCos        = theA1.Direction() * vxdir;
   const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
@@ -234,7 +234,7 @@ inline void gp_Ax2::SetAxis(const gp_Ax1& theA1)
   axis = theA1;
 }
 
-inline void gp_Ax2::SetDirection(const gp_Dir& theV)
+TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetDirection(const gp_Dir& theV)
 {
   const Standard_Real    aCos        = theV * vxdir;
   const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();

@@ -20,7 +20,7 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The direct frame at (0, 0, 0) with N = (0, 0, 1), X = (1, 0, 0), Y = (0, 1, 0).
-  gp_Ax3()
+  TKMATHLITE_CHECKED_INLINE gp_Ax3()
       : vydir(0., 1., 0.)
   {
   }
@@ -30,7 +30,7 @@ public:
 
   //! Direct frame with origin theP and main direction theN; X is theVx stripped of its theN
   //! component, renormalized. theVx along theN: Standard_ConstructionError.
-  gp_Ax3(const gp_Pnt& theP, const gp_Dir& theN, const gp_Dir& theVx)
+  TKMATHLITE_CHECKED_INLINE gp_Ax3(const gp_Pnt& theP, const gp_Dir& theN, const gp_Dir& theVx)
       : axis(theP, theN),
         vydir(theN),
         vxdir(theN)
@@ -89,7 +89,7 @@ public:
   const gp_Dir& YDirection() const { return vydir; }
 
   //! True when the frame is right-handed: (X x Y) . N > 0.
-  Standard_Boolean Direct() const { return (vxdir.Crossed(vydir).Dot(axis.Direction()) > 0.); }
+  TKMATHLITE_CHECKED_INLINE Standard_Boolean Direct() const { return (vxdir.Crossed(vydir).Dot(axis.Direction()) > 0.); }
 
   //! True when each location lies within theLinearTolerance of the other XY plane and the main
   //! directions are parallel within theAngularTolerance.
@@ -213,7 +213,7 @@ inline gp_Ax3::gp_Ax3(const gp_Ax2& theA)
 {
 }
 
-inline gp_Ax2 gp_Ax3::Ax2() const
+TKMATHLITE_CHECKED_INLINE gp_Ax2 gp_Ax3::Ax2() const
 {
   gp_Dir aMain = axis.Direction();
   if (!Direct())
@@ -223,13 +223,13 @@ inline gp_Ax2 gp_Ax3::Ax2() const
   return gp_Ax2(axis.Location(), aMain, vxdir);
 }
 
-inline void gp_Ax3::SetAxis(const gp_Ax1& theA1)
+TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetAxis(const gp_Ax1& theA1)
 {
   axis.SetLocation(theA1.Location());
   SetDirection(theA1.Direction());
 }
 
-inline void gp_Ax3::SetDirection(const gp_Dir& theV)
+TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetDirection(const gp_Dir& theV)
 {
   const Standard_Real    aCos        = theV.Dot(vxdir);
   const Standard_Boolean isAlongOldX = 1. - Abs(aCos) <= Precision::Angular();
@@ -256,7 +256,7 @@ inline void gp_Ax3::SetDirection(const gp_Dir& theV)
   axis.SetDirection(theV);
 }
 
-inline void gp_Ax3::SetXDirection(const gp_Dir& theVx)
+TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetXDirection(const gp_Dir& theVx)
 {
   const Standard_Real    aCos     = theVx.Dot(axis.Direction());
   const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
@@ -277,7 +277,7 @@ inline void gp_Ax3::SetXDirection(const gp_Dir& theVx)
   vxdir = theVx;
 }
 
-inline void gp_Ax3::SetYDirection(const gp_Dir& theVy)
+TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetYDirection(const gp_Dir& theVy)
 {
   const Standard_Real    aCos     = theVy.Dot(axis.Direction());
   const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();

@@ -52,7 +52,7 @@ public:
   void SetXYZ(const gp_XYZ& theCoord);
 
   //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
+  TKMATHLITE_CHECKED_INLINE Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
   //! Copies the three coordinates out.
   void Coord(Standard_Real& theXv, Standard_Real& theYv, Standard_Real& theZv) const
@@ -106,11 +106,11 @@ public:
 
   //! Replaces this by the unit this ^ theRight; throws Standard_ConstructionError for parallel directions.
   void Cross(const gp_Dir& theRight);
-  void operator^=(const gp_Dir& theRight) { Cross(theRight); }
+  TKMATHLITE_CHECKED_INLINE void operator^=(const gp_Dir& theRight) { Cross(theRight); }
 
   //! The unit this ^ theRight; throws Standard_ConstructionError for parallel directions.
   Standard_NODISCARD gp_Dir Crossed(const gp_Dir& theRight) const;
-  Standard_NODISCARD gp_Dir operator^(const gp_Dir& theRight) const { return Crossed(theRight); }
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Dir operator^(const gp_Dir& theRight) const { return Crossed(theRight); }
 
   //! Replaces this by the unit this ^ (theV1 ^ theV2); throws Standard_ConstructionError for a null result.
   void CrossCross(const gp_Dir& theV1, const gp_Dir& theV2);
@@ -199,7 +199,7 @@ TKMATHLITE_NS_END
 
 TKMATHLITE_NS_BEGIN
 
-inline gp_Dir::gp_Dir(const gp_Vec& theV)
+TKMATHLITE_CHECKED_INLINE gp_Dir::gp_Dir(const gp_Vec& theV)
 {
   const gp_XYZ& aSrc = theV.XYZ();
   const Standard_Real aX = aSrc.X();
@@ -212,7 +212,7 @@ inline gp_Dir::gp_Dir(const gp_Vec& theV)
   myXYZ.SetZ(aZ / aLength);
 }
 
-inline gp_Dir::gp_Dir(const gp_XYZ& theCoord)
+TKMATHLITE_CHECKED_INLINE gp_Dir::gp_Dir(const gp_XYZ& theCoord)
 {
   const Standard_Real aX = theCoord.X();
   const Standard_Real aY = theCoord.Y();
@@ -224,7 +224,7 @@ inline gp_Dir::gp_Dir(const gp_XYZ& theCoord)
   myXYZ.SetZ(aZ / aLength);
 }
 
-inline gp_Dir::gp_Dir(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
+TKMATHLITE_CHECKED_INLINE gp_Dir::gp_Dir(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
 {
   const Standard_Real aLength = __builtin_sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir() - null vector");
@@ -233,7 +233,7 @@ inline gp_Dir::gp_Dir(const Standard_Real theXv, const Standard_Real theYv, cons
   myXYZ.SetZ(theZv / aLength);
 }
 
-inline void gp_Dir::SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
 {
   Standard_Real aX = myXYZ.X();
   Standard_Real aY = myXYZ.Y();
@@ -259,7 +259,7 @@ inline void gp_Dir::SetCoord(const Standard_Integer theIndex, const Standard_Rea
   myXYZ.SetZ(aZ / aLength);
 }
 
-inline void gp_Dir::SetCoord(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetCoord(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
 {
   const Standard_Real aLength = __builtin_sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetCoord() - null vector");
@@ -268,7 +268,7 @@ inline void gp_Dir::SetCoord(const Standard_Real theXv, const Standard_Real theY
   myXYZ.SetZ(theZv / aLength);
 }
 
-inline void gp_Dir::SetX(const Standard_Real theX)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetX(const Standard_Real theX)
 {
   const Standard_Real aY = myXYZ.Y();
   const Standard_Real aZ = myXYZ.Z();
@@ -279,7 +279,7 @@ inline void gp_Dir::SetX(const Standard_Real theX)
   myXYZ.SetZ(aZ / aLength);
 }
 
-inline void gp_Dir::SetY(const Standard_Real theY)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetY(const Standard_Real theY)
 {
   const Standard_Real aX = myXYZ.X();
   const Standard_Real aZ = myXYZ.Z();
@@ -290,7 +290,7 @@ inline void gp_Dir::SetY(const Standard_Real theY)
   myXYZ.SetZ(aZ / aLength);
 }
 
-inline void gp_Dir::SetZ(const Standard_Real theZ)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetZ(const Standard_Real theZ)
 {
   const Standard_Real aX = myXYZ.X();
   const Standard_Real aY = myXYZ.Y();
@@ -301,7 +301,7 @@ inline void gp_Dir::SetZ(const Standard_Real theZ)
   myXYZ.SetZ(theZ / aLength);
 }
 
-inline void gp_Dir::SetXYZ(const gp_XYZ& theCoord)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetXYZ(const gp_XYZ& theCoord)
 {
   const Standard_Real aX = theCoord.X();
   const Standard_Real aY = theCoord.Y();
@@ -313,7 +313,7 @@ inline void gp_Dir::SetXYZ(const gp_XYZ& theCoord)
   myXYZ.SetZ(aZ / aLength);
 }
 
-inline void gp_Dir::Cross(const gp_Dir& theRight)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::Cross(const gp_Dir& theRight)
 {
   myXYZ.Cross(theRight.myXYZ);
   const Standard_Real aLength = myXYZ.Modulus();
@@ -321,7 +321,7 @@ inline void gp_Dir::Cross(const gp_Dir& theRight)
   myXYZ.Divide(aLength);
 }
 
-inline gp_Dir gp_Dir::Crossed(const gp_Dir& theRight) const
+TKMATHLITE_CHECKED_INLINE gp_Dir gp_Dir::Crossed(const gp_Dir& theRight) const
 {
   gp_Dir aProd = *this;
   aProd.myXYZ.Cross(theRight.myXYZ);
@@ -331,7 +331,7 @@ inline gp_Dir gp_Dir::Crossed(const gp_Dir& theRight) const
   return aProd;
 }
 
-inline void gp_Dir::CrossCross(const gp_Dir& theV1, const gp_Dir& theV2)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::CrossCross(const gp_Dir& theV1, const gp_Dir& theV2)
 {
   myXYZ.CrossCross(theV1.myXYZ, theV2.myXYZ);
   const Standard_Real aLength = myXYZ.Modulus();
@@ -339,7 +339,7 @@ inline void gp_Dir::CrossCross(const gp_Dir& theV1, const gp_Dir& theV2)
   myXYZ.Divide(aLength);
 }
 
-inline gp_Dir gp_Dir::CrossCrossed(const gp_Dir& theV1, const gp_Dir& theV2) const
+TKMATHLITE_CHECKED_INLINE gp_Dir gp_Dir::CrossCrossed(const gp_Dir& theV1, const gp_Dir& theV2) const
 {
   gp_Dir aProd = *this;
   aProd.myXYZ.CrossCross(theV1.myXYZ, theV2.myXYZ);

@@ -87,7 +87,7 @@ public:
 
   //! Sets entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
   //! With No_Exception, a row or column outside 1..3 means row or column 3.
-  void SetValue(const Standard_Integer theRow, const Standard_Integer theCol, const Standard_Real theValue)
+  TKMATHLITE_CHECKED_INLINE void SetValue(const Standard_Integer theRow, const Standard_Integer theCol, const Standard_Real theValue)
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::SetValue: index outside 1..3");
@@ -114,7 +114,7 @@ public:
 
   //! Entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
   //! With No_Exception, a row or column outside 1..3 means row or column 3.
-  const Standard_Real& Value(const Standard_Integer theRow, const Standard_Integer theCol) const
+  TKMATHLITE_CHECKED_INLINE const Standard_Real& Value(const Standard_Integer theRow, const Standard_Integer theCol) const
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::Value: index outside 1..3");
@@ -122,14 +122,14 @@ public:
   }
 
   //! Same as Value.
-  const Standard_Real& operator()(const Standard_Integer theRow, const Standard_Integer theCol) const
+  TKMATHLITE_CHECKED_INLINE const Standard_Real& operator()(const Standard_Integer theRow, const Standard_Integer theCol) const
   {
     return Value(theRow, theCol);
   }
 
   //! Writable entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
   //! With No_Exception, a row or column outside 1..3 means row or column 3.
-  Standard_Real& ChangeValue(const Standard_Integer theRow, const Standard_Integer theCol)
+  TKMATHLITE_CHECKED_INLINE Standard_Real& ChangeValue(const Standard_Integer theRow, const Standard_Integer theCol)
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::ChangeValue: index outside 1..3");
@@ -137,7 +137,7 @@ public:
   }
 
   //! Same as ChangeValue.
-  Standard_Real& operator()(const Standard_Integer theRow, const Standard_Integer theCol)
+  TKMATHLITE_CHECKED_INLINE Standard_Real& operator()(const Standard_Integer theRow, const Standard_Integer theCol)
   {
     return ChangeValue(theRow, theCol);
   }
@@ -167,12 +167,12 @@ public:
   //! |theScalar| <= gp::Resolution().
   void Divide(const Standard_Real theScalar);
 
-  void operator/=(const Standard_Real theScalar) { Divide(theScalar); }
+  TKMATHLITE_CHECKED_INLINE void operator/=(const Standard_Real theScalar) { Divide(theScalar); }
 
   //! A copy with every entry multiplied by 1 / theScalar; throws as Divide.
   Standard_NODISCARD gp_Mat Divided(const Standard_Real theScalar) const;
 
-  Standard_NODISCARD gp_Mat operator/(const Standard_Real theScalar) const { return Divided(theScalar); }
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Mat operator/(const Standard_Real theScalar) const { return Divided(theScalar); }
 
   //! Replaces this by its inverse (adjugate over determinant); never throws: a singular
   //! matrix gives inf and NaN entries.
@@ -293,7 +293,7 @@ inline gp_Mat gp_Mat::Added(const gp_Mat& theOther) const
   return aSum;
 }
 
-inline void gp_Mat::Divide(const Standard_Real theScalar)
+TKMATHLITE_CHECKED_INLINE void gp_Mat::Divide(const Standard_Real theScalar)
 {
   Standard_Real aMagnitude = theScalar;
   if (aMagnitude < 0)
@@ -311,7 +311,7 @@ inline void gp_Mat::Divide(const Standard_Real theScalar)
   }
 }
 
-inline gp_Mat gp_Mat::Divided(const Standard_Real theScalar) const
+TKMATHLITE_CHECKED_INLINE gp_Mat gp_Mat::Divided(const Standard_Real theScalar) const
 {
   Standard_Real aMagnitude = theScalar;
   if (aMagnitude < 0)

@@ -38,7 +38,7 @@ public:
   }
 
   //! Sets coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
+  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
 
   //! Sets the three coordinates.
   void SetCoord(const Standard_Real theXp, const Standard_Real theYp, const Standard_Real theZp)
@@ -55,7 +55,7 @@ public:
   void SetXYZ(const gp_XYZ& theCoord) { myXYZ = theCoord; }
 
   //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
+  TKMATHLITE_CHECKED_INLINE Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
   //! Writes X, Y and Z into theXp, theYp, theZp.
   void Coord(Standard_Real& theXp, Standard_Real& theYp, Standard_Real& theZp) const

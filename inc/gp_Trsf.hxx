@@ -231,7 +231,7 @@ inline void gp_Trsf::SetTranslation(const gp_Pnt& theP1, const gp_Pnt& theP2)
   myForm = gp_Translation;
 }
 
-inline Standard_Real gp_Trsf::Value(const Standard_Integer theRow, const Standard_Integer theCol) const
+TKMATHLITE_CHECKED_INLINE Standard_Real gp_Trsf::Value(const Standard_Integer theRow, const Standard_Integer theCol) const
 {
   Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 4,
                                "gp_Trsf::Value: index outside rows 1..3, columns 1..4");

@@ -44,7 +44,7 @@ public:
   gp_Vec(const gp_Pnt& theP1, const gp_Pnt& theP2);
 
   //! Sets coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
+  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
 
   //! Sets the three coordinates.
   void SetCoord(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
@@ -63,7 +63,7 @@ public:
   void SetXYZ(const gp_XYZ& theCoord) { myXYZ = theCoord; }
 
   //! Coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
+  TKMATHLITE_CHECKED_INLINE Standard_Real Coord(const Standard_Integer theIndex) const { return myXYZ.Coord(theIndex); }
 
   //! Writes X, Y and Z into theXv, theYv, theZv.
   void Coord(Standard_Real& theXv, Standard_Real& theYv, Standard_Real& theZv) const
@@ -90,14 +90,14 @@ public:
   Standard_Boolean IsNormal(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const;
 
   //! True when pi - angle <= theAngularTolerance; throws gp_VectorWithNullMagnitude for a null vector.
-  Standard_Boolean IsOpposite(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
+  TKMATHLITE_CHECKED_INLINE Standard_Boolean IsOpposite(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
   {
     const Standard_Real aGap = M_PI - Angle(theOther);
     return aGap <= theAngularTolerance;
   }
 
   //! True when the angle is within theAngularTolerance of 0 or of pi; throws for a null vector.
-  Standard_Boolean IsParallel(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
+  TKMATHLITE_CHECKED_INLINE Standard_Boolean IsParallel(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
   {
     const Standard_Real anAngle = Angle(theOther);
     return anAngle <= theAngularTolerance || M_PI - anAngle <= theAngularTolerance;
@@ -212,7 +212,7 @@ public:
   }
 
   //! Divides by the magnitude; throws Standard_ConstructionError if it is <= Resolution.
-  void Normalize()
+  TKMATHLITE_CHECKED_INLINE void Normalize()
   {
     const Standard_Real aLength = myXYZ.Modulus();
     Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Vec::Normalize() - null vector");
@@ -347,7 +347,7 @@ inline gp_Vec::gp_Vec(const gp_Pnt& theP1, const gp_Pnt& theP2)
   myXYZ = theP2.XYZ().Subtracted(theP1.XYZ());
 }
 
-inline Standard_Boolean gp_Vec::IsNormal(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
+TKMATHLITE_CHECKED_INLINE Standard_Boolean gp_Vec::IsNormal(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
 {
   Standard_Real aGap = M_PI / 2.0 - Angle(theOther);
   if (aGap < 0)
@@ -357,7 +357,7 @@ inline Standard_Boolean gp_Vec::IsNormal(const gp_Vec& theOther, const Standard_
   return aGap <= theAngularTolerance;
 }
 
-inline Standard_Real gp_Vec::Angle(const gp_Vec& theOther) const
+TKMATHLITE_CHECKED_INLINE Standard_Real gp_Vec::Angle(const gp_Vec& theOther) const
 {
   gp_VectorWithNullMagnitude_Raise_if(myXYZ.Modulus() <= gp::Resolution()
                                         || theOther.myXYZ.Modulus() <= gp::Resolution(),
@@ -365,7 +365,7 @@ inline Standard_Real gp_Vec::Angle(const gp_Vec& theOther) const
   return gp_Dir(myXYZ).Angle(gp_Dir(theOther));
 }
 
-inline Standard_Real gp_Vec::AngleWithRef(const gp_Vec& theOther, const gp_Vec& theVRef) const
+TKMATHLITE_CHECKED_INLINE Standard_Real gp_Vec::AngleWithRef(const gp_Vec& theOther, const gp_Vec& theVRef) const
 {
   gp_VectorWithNullMagnitude_Raise_if(myXYZ.Modulus() <= gp::Resolution()
                                         || theVRef.myXYZ.Modulus() <= gp::Resolution()
@@ -374,7 +374,7 @@ inline Standard_Real gp_Vec::AngleWithRef(const gp_Vec& theOther, const gp_Vec& 
   return gp_Dir(myXYZ).AngleWithRef(gp_Dir(theOther), gp_Dir(theVRef));
 }
 
-inline gp_Vec gp_Vec::Normalized() const
+TKMATHLITE_CHECKED_INLINE gp_Vec gp_Vec::Normalized() const
 {
   const Standard_Real aLength = myXYZ.Modulus();
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Vec::Normalized() - null vector");

@@ -35,7 +35,7 @@ public:
 
   //! Replaces coordinate theIndex (1 = X, 2 = Y, 3 = Z); throws Standard_OutOfRange otherwise.
   //! With No_Exception, an index outside 1..3 replaces Z.
-  void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
+  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
   {
     Standard_OutOfRange_Raise_if(theIndex < 1 || theIndex > 3, "gp_XYZ::SetCoord: index outside 1..3");
     (&x)[offsetOf(theIndex)] = theXi;
@@ -47,7 +47,7 @@ public:
 
   //! Coordinate theIndex (1 = X, 2 = Y, 3 = Z); throws Standard_OutOfRange otherwise.
   //! With No_Exception, an index outside 1..3 reads Z.
-  Standard_Real Coord(const Standard_Integer theIndex) const
+  TKMATHLITE_CHECKED_INLINE Standard_Real Coord(const Standard_Integer theIndex) const
   {
     Standard_OutOfRange_Raise_if(theIndex < 1 || theIndex > 3, "gp_XYZ::Coord: index outside 1..3");
     return GetData()[offsetOf(theIndex)];
@@ -55,7 +55,7 @@ public:
 
   //! Writable coordinate theIndex (1 = X, 2 = Y, 3 = Z); throws Standard_OutOfRange otherwise.
   //! With No_Exception, an index outside 1..3 gives Z.
-  Standard_Real& ChangeCoord(const Standard_Integer theIndex)
+  TKMATHLITE_CHECKED_INLINE Standard_Real& ChangeCoord(const Standard_Integer theIndex)
   {
     Standard_OutOfRange_Raise_if(theIndex < 1 || theIndex > 3, "gp_XYZ::ChangeCoord: index outside 1..3");
     return (&x)[offsetOf(theIndex)];
@@ -220,7 +220,7 @@ public:
   void Normalize();
 
   //! This divided by Modulus(); throws as Normalize.
-  Standard_NODISCARD gp_XYZ Normalized() const
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_XYZ Normalized() const
   {
     const Standard_Real aLength = Modulus();
     Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_XYZ::Normalized: null vector");
@@ -388,7 +388,7 @@ inline void gp_XYZ::Multiply(const gp_Mat& theMatrix)
   y = aNewY;
 }
 
-inline void gp_XYZ::Normalize()
+TKMATHLITE_CHECKED_INLINE void gp_XYZ::Normalize()
 {
   const Standard_Real aLength = Modulus();
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_XYZ::Normalize: null vector");

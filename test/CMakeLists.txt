@@ -10,8 +10,9 @@ target_compile_options(tkml_unit_tests PRIVATE ${TKMATHLITE_FP_FLAGS})
 target_link_libraries(tkml_unit_tests PRIVATE TKMathLite::TKMathLite GTest::gtest GTest::gtest_main)
 gtest_discover_tests(tkml_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 
-# The index accessors with No_Exception: each file its own executable, so that the unchecked inline functions
-# never meet the unit tests that expect the checks; the sanitize build runs them under ASan.
+# The index accessors with No_Exception, and the library's compiled members keeping their checks: each file its
+# own executable, so that the unchecked inline functions never meet the unit tests that expect the checks; the
+# sanitize build runs them under ASan.
 file(GLOB TKMATHLITE_NOEXCEPTION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/NoException_*_test.cxx)
 foreach(aSource ${TKMATHLITE_NOEXCEPTION_TESTS})
   get_filename_component(aName ${aSource} NAME_WE)
@@ -19,8 +20,21 @@ foreach(aSource ${TKMATHLITE_NOEXCEPTION_TESTS})
   target_compile_definitions(tkml_${aName} PRIVATE No_Exception)
   target_compile_options(tkml_${aName} PRIVATE ${TKMATHLITE_FP_FLAGS})
   target_link_libraries(tkml_${aName} PRIVATE TKMathLite::TKMathLite GTest::gtest GTest::gtest_main)
+  if(TKMATHLITE_LTO_SUPPORTED)
+    # Linked as a user with -flto would: one body per inline member for the whole program.
+    set_target_properties(tkml_${aName} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
   gtest_discover_tests(tkml_${aName} TEST_PREFIX "noexception." DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# No library source calls a header-inline member that can throw out of line (TKMATHLITE_CHECKED_INLINE in
+# Standard_Macro.hxx): it compiles the sources at -O0 and reads the calls left in the objects (GCC, x86-64).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME headers.checked_inline_marked
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/TKMathLite_CheckedInline_test.py
+            ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checked_inline)
+endif()
 
 # The public headers must stay usable from C++11 code, as OCCT 7.6.3's are.
 file(GLOB TKMATHLITE_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/inc/*.hxx)

@@ -15,18 +15,15 @@ message(STATUS "TKMath-lite: benchmarks against OpenCASCADE ${OpenCASCADE_VERSIO
 
 set(TKML_BENCH_NAMESPACE tkml)
 
-# The shipped library's own build settings, copied so that the two cannot drift apart.
-get_target_property(TKML_BENCH_LIB_OPTIONS TKMathLite COMPILE_OPTIONS)
-get_target_property(TKML_BENCH_LIB_IPO TKMathLite INTERPROCEDURAL_OPTIMIZATION)
-if(NOT TKML_BENCH_LIB_IPO)
-  set(TKML_BENCH_LIB_IPO OFF)
-endif()
-
 add_library(tkml_bench_clone_lib STATIC ${TKMATHLITE_SOURCES})
 target_include_directories(tkml_bench_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tkml_bench_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
-target_compile_options(tkml_bench_clone_lib PRIVATE ${TKML_BENCH_LIB_OPTIONS})
-set_target_properties(tkml_bench_clone_lib PROPERTIES INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})
+tkmathlite_library_build_settings(tkml_bench_clone_lib)
+# The benchmark bodies are linked as a user of the library would link them: with -flto when the library has it.
+set(TKML_BENCH_USER_IPO OFF)
+if(TKMATHLITE_LTO_SUPPORTED)
+  set(TKML_BENCH_USER_IPO ON)
+endif()
 
 # The benchmark bodies, once per side and group: tkml_bench holds the "core" cases, tkml_bench_coverage
 # the "coverage" ones (Bench_Cases.cxx says why they are apart). User code is compiled as a user would:
@@ -59,5 +56,5 @@ foreach(TKML_BENCH_GROUP core coverage)
   target_include_directories(${TKML_BENCH_EXE} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${TKML_BENCH_EXE} PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
   set_target_properties(${TKML_BENCH_EXE}_occt ${TKML_BENCH_EXE}_clone ${TKML_BENCH_EXE} PROPERTIES
-                        INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_LIB_IPO})
+                        INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_USER_IPO})
 endforeach()
