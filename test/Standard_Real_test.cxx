@@ -9,14 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <climits>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <limits>
-#include <string>
 
 namespace
 {
@@ -27,46 +25,22 @@ const double kDenormMin = std::numeric_limits<double>::denorm_min();
 const double kOnePlusUlp = 1.0 + DBL_EPSILON;
 const double kOnePlusTwoUlp = 1.0 + 2.0 * DBL_EPSILON;
 const double kOneMinusUlp = 1.0 - DBL_EPSILON / 2.0;
-
-std::uint64_t bits(const double theValue)
-{
-  std::uint64_t aBits = 0;
-  std::memcpy(&aBits, &theValue, sizeof(aBits));
-  return aBits;
-}
-
-std::string hex(const double theValue)
-{
-  char aText[64];
-  std::snprintf(aText, sizeof(aText), "%a", theValue);
-  return aText;
-}
-
-//! Bit-for-bit equality (so +0 and -0 differ), with both values in hex on failure.
-::testing::AssertionResult sameBits(const double theExpected, const double theActual)
-{
-  if (bits(theExpected) == bits(theActual))
-  {
-    return ::testing::AssertionSuccess();
-  }
-  return ::testing::AssertionFailure() << "expected " << hex(theExpected) << ", got " << hex(theActual);
-}
 } // namespace
 
 // ---------------------------------------------------------------- ACos / ASin
 
 TEST(Standard_Real, ACosOrdinaryValuesAreAcos)
 {
-  EXPECT_TRUE(sameBits(0x1.0c152382d7366p+0, ACos(0.5))); // pi/3, as glibc rounds it
-  EXPECT_TRUE(sameBits(M_PI_2, ACos(0.0)));
-  EXPECT_TRUE(sameBits(0.0, ACos(1.0)));
-  EXPECT_TRUE(sameBits(M_PI, ACos(-1.0)));
+  EXPECT_IDENTICAL_BITS(0x1.0c152382d7366p+0, ACos(0.5)); // pi/3, as glibc rounds it
+  EXPECT_IDENTICAL_BITS(M_PI_2, ACos(0.0));
+  EXPECT_IDENTICAL_BITS(0.0, ACos(1.0));
+  EXPECT_IDENTICAL_BITS(M_PI, ACos(-1.0));
 }
 
 TEST(Standard_Real, ACosClampsOneUlpOutsideTheRange)
 {
-  EXPECT_TRUE(sameBits(0.0, ACos(kOnePlusUlp)));
-  EXPECT_TRUE(sameBits(M_PI, ACos(-kOnePlusUlp)));
+  EXPECT_IDENTICAL_BITS(0.0, ACos(kOnePlusUlp));
+  EXPECT_IDENTICAL_BITS(M_PI, ACos(-kOnePlusUlp));
 }
 
 TEST(Standard_Real, ACosThrowsRangeErrorTwoUlpOutside)
@@ -86,10 +60,10 @@ TEST(Standard_Real, ACosAndASinLetNaNThrough)
 
 TEST(Standard_Real, ASinClampsAndThrowsLikeACos)
 {
-  EXPECT_TRUE(sameBits(M_PI_2, ASin(kOnePlusUlp)));
-  EXPECT_TRUE(sameBits(-M_PI_2, ASin(-kOnePlusUlp)));
-  EXPECT_TRUE(sameBits(-0.0, ASin(-0.0)));
-  EXPECT_TRUE(sameBits(0x1.02be9ce0b87cdp-2, ASin(0.25)));
+  EXPECT_IDENTICAL_BITS(M_PI_2, ASin(kOnePlusUlp));
+  EXPECT_IDENTICAL_BITS(-M_PI_2, ASin(-kOnePlusUlp));
+  EXPECT_IDENTICAL_BITS(-0.0, ASin(-0.0));
+  EXPECT_IDENTICAL_BITS(0x1.02be9ce0b87cdp-2, ASin(0.25));
   EXPECT_THROW(ASin(kOnePlusTwoUlp), Standard_RangeError);
   EXPECT_THROW(ASin(-kInf), Standard_RangeError);
 }
@@ -119,17 +93,17 @@ TEST(Standard_Real, ACosApproxIsMirroredThroughHalfPi)
   for (const double aX : {0.1, 0.3, 0.5, 0.77, 0.9, 0.999})
   {
     // Both branches see the same distance t = 1 - |x| (exact here), so the mirror is exact.
-    EXPECT_TRUE(sameBits(M_PI - ACosApprox(aX), ACosApprox(-aX))) << "x = " << aX;
+    EXPECT_IDENTICAL_BITS(M_PI - ACosApprox(aX), ACosApprox(-aX)) << "x = " << aX;
   }
   // -0 takes the positive branch.
-  EXPECT_TRUE(sameBits(ACosApprox(0.0), ACosApprox(-0.0)));
+  EXPECT_IDENTICAL_BITS(ACosApprox(0.0), ACosApprox(-0.0));
 }
 
 TEST(Standard_Real, ACosApproxIsZeroAtAndBeyondBothEnds)
 {
   for (const double aX : {1.0, kOnePlusUlp, 2.0, 1e300, kInf, -1.0, -kOnePlusUlp, -2.0, -kInf})
   {
-    EXPECT_TRUE(sameBits(0.0, ACosApprox(aX))) << "x = " << hex(aX);
+    EXPECT_IDENTICAL_BITS(0.0, ACosApprox(aX)) << "x = " << tkml_test::hex(aX);
   }
   EXPECT_TRUE(std::isnan(ACosApprox(kNaN)));
 }
@@ -150,10 +124,10 @@ TEST(Standard_Real, ATan2ThrowsNullValueOnlyForTwoZeros)
   EXPECT_THROW(ATan2(-0.0, 0.0), Standard_NullValue);
   EXPECT_THROW(ATan2(0.0, -0.0), Standard_NullValue);
   EXPECT_THROW(ATan2(-0.0, -0.0), Standard_NullValue);
-  EXPECT_TRUE(sameBits(M_PI_2, ATan2(kDenormMin, 0.0)));
-  EXPECT_TRUE(sameBits(0.0, ATan2(0.0, kDenormMin)));
-  EXPECT_TRUE(sameBits(M_PI, ATan2(0.0, -1.0)));
-  EXPECT_TRUE(sameBits(-M_PI, ATan2(-0.0, -1.0)));
+  EXPECT_IDENTICAL_BITS(M_PI_2, ATan2(kDenormMin, 0.0));
+  EXPECT_IDENTICAL_BITS(0.0, ATan2(0.0, kDenormMin));
+  EXPECT_IDENTICAL_BITS(M_PI, ATan2(0.0, -1.0));
+  EXPECT_IDENTICAL_BITS(-M_PI, ATan2(-0.0, -1.0));
   EXPECT_TRUE(std::isnan(ATan2(kNaN, 0.0)));
   EXPECT_TRUE(std::isnan(ATan2(0.0, kNaN)));
 }
@@ -167,53 +141,53 @@ TEST(Standard_Real, NullValueIsARangeError)
 
 TEST(Standard_Real, NextAfterStepsOneUlp)
 {
-  EXPECT_TRUE(sameBits(kOnePlusUlp, NextAfter(1.0, 2.0)));
-  EXPECT_TRUE(sameBits(kOneMinusUlp, NextAfter(1.0, 0.0)));
-  EXPECT_TRUE(sameBits(-kOnePlusUlp, NextAfter(-1.0, -2.0)));
-  EXPECT_TRUE(sameBits(-kOneMinusUlp, NextAfter(-1.0, 0.0)));
-  EXPECT_TRUE(sameBits(2.0 * kDenormMin, NextAfter(kDenormMin, 1.0)));
-  EXPECT_TRUE(sameBits(0.0, NextAfter(kDenormMin, 0.0)));
-  EXPECT_TRUE(sameBits(-0.0, NextAfter(-kDenormMin, 0.0)));
-  EXPECT_TRUE(sameBits(kInf, NextAfter(DBL_MAX, kInf)));
-  EXPECT_TRUE(sameBits(DBL_MAX, NextAfter(kInf, 0.0)));
-  EXPECT_TRUE(sameBits(-DBL_MAX, NextAfter(-kInf, 0.0)));
+  EXPECT_IDENTICAL_BITS(kOnePlusUlp, NextAfter(1.0, 2.0));
+  EXPECT_IDENTICAL_BITS(kOneMinusUlp, NextAfter(1.0, 0.0));
+  EXPECT_IDENTICAL_BITS(-kOnePlusUlp, NextAfter(-1.0, -2.0));
+  EXPECT_IDENTICAL_BITS(-kOneMinusUlp, NextAfter(-1.0, 0.0));
+  EXPECT_IDENTICAL_BITS(2.0 * kDenormMin, NextAfter(kDenormMin, 1.0));
+  EXPECT_IDENTICAL_BITS(0.0, NextAfter(kDenormMin, 0.0));
+  EXPECT_IDENTICAL_BITS(-0.0, NextAfter(-kDenormMin, 0.0));
+  EXPECT_IDENTICAL_BITS(kInf, NextAfter(DBL_MAX, kInf));
+  EXPECT_IDENTICAL_BITS(DBL_MAX, NextAfter(kInf, 0.0));
+  EXPECT_IDENTICAL_BITS(-DBL_MAX, NextAfter(-kInf, 0.0));
 }
 
 TEST(Standard_Real, NextAfterOfEqualArgumentsIsTheArgument)
 {
-  EXPECT_TRUE(sameBits(1.0, NextAfter(1.0, 1.0)));
-  EXPECT_TRUE(sameBits(DBL_MAX, NextAfter(DBL_MAX, DBL_MAX)));
-  EXPECT_TRUE(sameBits(kInf, NextAfter(kInf, kInf)));
+  EXPECT_IDENTICAL_BITS(1.0, NextAfter(1.0, 1.0));
+  EXPECT_IDENTICAL_BITS(DBL_MAX, NextAfter(DBL_MAX, DBL_MAX));
+  EXPECT_IDENTICAL_BITS(kInf, NextAfter(kInf, kInf));
 }
 
 TEST(Standard_Real, NextAfterOfZeroIsDblMinWhateverTheDirection)
 {
   for (const double aY : {1.0, -1.0, 0.0, -0.0, kNaN, -kInf})
   {
-    EXPECT_TRUE(sameBits(DBL_MIN, NextAfter(0.0, aY))) << "towards " << hex(aY);
-    EXPECT_TRUE(sameBits(DBL_MIN, NextAfter(-0.0, aY))) << "towards " << hex(aY);
+    EXPECT_IDENTICAL_BITS(DBL_MIN, NextAfter(0.0, aY)) << "towards " << tkml_test::hex(aY);
+    EXPECT_IDENTICAL_BITS(DBL_MIN, NextAfter(-0.0, aY)) << "towards " << tkml_test::hex(aY);
   }
 }
 
 TEST(Standard_Real, NextAfterTowardsNaNStepsTowardsZero)
 {
-  EXPECT_TRUE(sameBits(kOneMinusUlp, NextAfter(1.0, kNaN)));
-  EXPECT_TRUE(sameBits(-kOneMinusUlp, NextAfter(-1.0, kNaN)));
-  EXPECT_TRUE(sameBits(DBL_MAX, NextAfter(kInf, kNaN)));
+  EXPECT_IDENTICAL_BITS(kOneMinusUlp, NextAfter(1.0, kNaN));
+  EXPECT_IDENTICAL_BITS(-kOneMinusUlp, NextAfter(-1.0, kNaN));
+  EXPECT_IDENTICAL_BITS(DBL_MAX, NextAfter(kInf, kNaN));
   EXPECT_TRUE(std::isnan(NextAfter(kNaN, 1.0)));
 }
 
 TEST(Standard_Real, EpsilonIsTheGapAwayFromZero)
 {
-  EXPECT_TRUE(sameBits(DBL_EPSILON, Epsilon(1.0)));
-  EXPECT_TRUE(sameBits(DBL_EPSILON, Epsilon(-1.0)));
-  EXPECT_TRUE(sameBits(2.0 * DBL_EPSILON, Epsilon(2.0)));
-  EXPECT_TRUE(sameBits(kDenormMin, Epsilon(kDenormMin)));
-  EXPECT_TRUE(sameBits(kDenormMin, Epsilon(DBL_MIN)));
-  EXPECT_TRUE(sameBits(DBL_MIN, Epsilon(0.0)));
-  EXPECT_TRUE(sameBits(DBL_MIN, Epsilon(-0.0)));
-  EXPECT_TRUE(sameBits(0.0, Epsilon(DBL_MAX)));     // DBL_MAX towards DBL_MAX stays put
-  EXPECT_TRUE(sameBits(-kInf, Epsilon(kInf)));      // DBL_MAX - inf
+  EXPECT_IDENTICAL_BITS(DBL_EPSILON, Epsilon(1.0));
+  EXPECT_IDENTICAL_BITS(DBL_EPSILON, Epsilon(-1.0));
+  EXPECT_IDENTICAL_BITS(2.0 * DBL_EPSILON, Epsilon(2.0));
+  EXPECT_IDENTICAL_BITS(kDenormMin, Epsilon(kDenormMin));
+  EXPECT_IDENTICAL_BITS(kDenormMin, Epsilon(DBL_MIN));
+  EXPECT_IDENTICAL_BITS(DBL_MIN, Epsilon(0.0));
+  EXPECT_IDENTICAL_BITS(DBL_MIN, Epsilon(-0.0));
+  EXPECT_IDENTICAL_BITS(0.0, Epsilon(DBL_MAX));     // DBL_MAX towards DBL_MAX stays put
+  EXPECT_IDENTICAL_BITS(-kInf, Epsilon(kInf));      // DBL_MAX - inf
   EXPECT_TRUE(std::isnan(Epsilon(kNaN)));
 }
 
@@ -221,13 +195,13 @@ TEST(Standard_Real, EpsilonIsTheGapAwayFromZero)
 
 TEST(Standard_Real, SignTakesTheSignOfTheSecondArgument)
 {
-  EXPECT_TRUE(sameBits(3.0, Sign(3.0, 2.0)));
-  EXPECT_TRUE(sameBits(3.0, Sign(-3.0, 2.0)));
-  EXPECT_TRUE(sameBits(-3.0, Sign(3.0, -2.0)));
-  EXPECT_TRUE(sameBits(3.0, Sign(3.0, -0.0))); // -0 >= 0
-  EXPECT_TRUE(sameBits(-3.0, Sign(3.0, kNaN))); // NaN is not >= 0
-  EXPECT_TRUE(sameBits(0.0, Sign(-0.0, 1.0)));
-  EXPECT_TRUE(sameBits(-0.0, Sign(0.0, -1.0)));
+  EXPECT_IDENTICAL_BITS(3.0, Sign(3.0, 2.0));
+  EXPECT_IDENTICAL_BITS(3.0, Sign(-3.0, 2.0));
+  EXPECT_IDENTICAL_BITS(-3.0, Sign(3.0, -2.0));
+  EXPECT_IDENTICAL_BITS(3.0, Sign(3.0, -0.0)); // -0 >= 0
+  EXPECT_IDENTICAL_BITS(-3.0, Sign(3.0, kNaN)); // NaN is not >= 0
+  EXPECT_IDENTICAL_BITS(0.0, Sign(-0.0, 1.0));
+  EXPECT_IDENTICAL_BITS(-0.0, Sign(0.0, -1.0));
 }
 
 // ---------------------------------------------------------------- hyperbolic
@@ -235,26 +209,26 @@ TEST(Standard_Real, SignTakesTheSignOfTheSecondArgument)
 TEST(Standard_Real, ATanhThrowsOutsideTheOpenInterval)
 {
   // glibc's atanh at run time (the correctly rounded value, which a compiler folds, is one ulp above).
-  EXPECT_TRUE(sameBits(0x1.193ea7aad030ap-1, ATanh(0.5)));
-  EXPECT_TRUE(sameBits(-0.0, ATanh(-0.0)));
+  EXPECT_IDENTICAL_BITS(0x1.193ea7aad030ap-1, ATanh(0.5));
+  EXPECT_IDENTICAL_BITS(-0.0, ATanh(-0.0));
   EXPECT_TRUE(std::isfinite(ATanh(kOneMinusUlp)));
   EXPECT_TRUE(std::isnan(ATanh(kNaN)));
   for (const double aX : {1.0, -1.0, kOnePlusUlp, 2.0, kInf, -kInf})
   {
-    EXPECT_THROW(ATanh(aX), Standard_NumericError) << "x = " << hex(aX);
+    EXPECT_THROW(ATanh(aX), Standard_NumericError) << "x = " << tkml_test::hex(aX);
   }
 }
 
 TEST(Standard_Real, ACoshThrowsBelowOne)
 {
-  EXPECT_TRUE(sameBits(0.0, ACosh(1.0)));
+  EXPECT_IDENTICAL_BITS(0.0, ACosh(1.0));
   // glibc's acosh at run time (the correctly rounded value is one ulp above).
-  EXPECT_TRUE(sameBits(0x1.5124271980434p+0, ACosh(2.0)));
-  EXPECT_TRUE(sameBits(kInf, ACosh(kInf)));
+  EXPECT_IDENTICAL_BITS(0x1.5124271980434p+0, ACosh(2.0));
+  EXPECT_IDENTICAL_BITS(kInf, ACosh(kInf));
   EXPECT_TRUE(std::isnan(ACosh(kNaN)));
   for (const double aX : {kOneMinusUlp, 0.5, 0.0, -1.0, -kInf})
   {
-    EXPECT_THROW(ACosh(aX), Standard_NumericError) << "x = " << hex(aX);
+    EXPECT_THROW(ACosh(aX), Standard_NumericError) << "x = " << tkml_test::hex(aX);
   }
 }
 
@@ -265,15 +239,15 @@ TEST(Standard_Real, SinhAndCoshThrowBeyondTheirOverflowPoint)
   EXPECT_TRUE(std::isfinite(Sinh(710.0)));
   EXPECT_TRUE(std::isfinite(Cosh(-710.4)));
   // At the limit itself the check passes and glibc's result is already infinite.
-  EXPECT_TRUE(sameBits(kInf, Sinh(kLimit)));
-  EXPECT_TRUE(sameBits(kInf, Cosh(-kLimit)));
+  EXPECT_IDENTICAL_BITS(kInf, Sinh(kLimit));
+  EXPECT_IDENTICAL_BITS(kInf, Cosh(-kLimit));
   for (const double aX : {kAbove, -kAbove, 1000.0, kInf, -kInf})
   {
-    EXPECT_THROW(Sinh(aX), Standard_NumericError) << "x = " << hex(aX);
-    EXPECT_THROW(Cosh(aX), Standard_NumericError) << "x = " << hex(aX);
+    EXPECT_THROW(Sinh(aX), Standard_NumericError) << "x = " << tkml_test::hex(aX);
+    EXPECT_THROW(Cosh(aX), Standard_NumericError) << "x = " << tkml_test::hex(aX);
   }
-  EXPECT_TRUE(sameBits(-0.0, Sinh(-0.0)));
-  EXPECT_TRUE(sameBits(1.0, Cosh(-0.0)));
+  EXPECT_IDENTICAL_BITS(-0.0, Sinh(-0.0));
+  EXPECT_IDENTICAL_BITS(1.0, Cosh(-0.0));
   EXPECT_TRUE(std::isnan(Sinh(kNaN)));
   EXPECT_TRUE(std::isnan(Cosh(kNaN)));
 }
@@ -282,25 +256,25 @@ TEST(Standard_Real, SinhAndCoshThrowBeyondTheirOverflowPoint)
 
 TEST(Standard_Real, LogThrowsForZeroAndNegatives)
 {
-  EXPECT_TRUE(sameBits(M_LN2, Log(2.0)));
-  EXPECT_TRUE(sameBits(-0x1.74385446d71c3p+9, Log(kDenormMin))); // -1074 ln 2
-  EXPECT_TRUE(sameBits(kInf, Log(kInf)));
+  EXPECT_IDENTICAL_BITS(M_LN2, Log(2.0));
+  EXPECT_IDENTICAL_BITS(-0x1.74385446d71c3p+9, Log(kDenormMin)); // -1074 ln 2
+  EXPECT_IDENTICAL_BITS(kInf, Log(kInf));
   EXPECT_TRUE(std::isnan(Log(kNaN)));
   for (const double aX : {0.0, -0.0, -kDenormMin, -1.0, -kInf})
   {
-    EXPECT_THROW(Log(aX), Standard_NumericError) << "x = " << hex(aX);
+    EXPECT_THROW(Log(aX), Standard_NumericError) << "x = " << tkml_test::hex(aX);
   }
 }
 
 TEST(Standard_Real, SqrtThrowsForNegativesButNotMinusZero)
 {
-  EXPECT_TRUE(sameBits(-0.0, Sqrt(-0.0)));
-  EXPECT_TRUE(sameBits(0x1p-537, Sqrt(kDenormMin)));
-  EXPECT_TRUE(sameBits(kInf, Sqrt(kInf)));
+  EXPECT_IDENTICAL_BITS(-0.0, Sqrt(-0.0));
+  EXPECT_IDENTICAL_BITS(0x1p-537, Sqrt(kDenormMin));
+  EXPECT_IDENTICAL_BITS(kInf, Sqrt(kInf));
   EXPECT_TRUE(std::isnan(Sqrt(kNaN)));
   for (const double aX : {-kDenormMin, -1.0, -kInf})
   {
-    EXPECT_THROW(Sqrt(aX), Standard_NumericError) << "x = " << hex(aX);
+    EXPECT_THROW(Sqrt(aX), Standard_NumericError) << "x = " << tkml_test::hex(aX);
   }
 }
 
@@ -363,20 +337,20 @@ TEST(Standard_Real, HashCodeThrowsRangeErrorForAnUpperBoundBelowOne)
 
 TEST(Standard_Real, RoundIsHalfAwayFromZero)
 {
-  EXPECT_TRUE(sameBits(3.0, Round(2.5)));
-  EXPECT_TRUE(sameBits(-3.0, Round(-2.5)));
-  EXPECT_TRUE(sameBits(-0.0, Round(-0.4)));
-  EXPECT_TRUE(sameBits(-0.0, Round(0.0))); // 0 + (-0.5) truncates to -0
+  EXPECT_IDENTICAL_BITS(3.0, Round(2.5));
+  EXPECT_IDENTICAL_BITS(-3.0, Round(-2.5));
+  EXPECT_IDENTICAL_BITS(-0.0, Round(-0.4));
+  EXPECT_IDENTICAL_BITS(-0.0, Round(0.0)); // 0 + (-0.5) truncates to -0
   // 0.49999999999999994 + 0.5 rounds up to 1 in double: the formula's known quirk.
-  EXPECT_TRUE(sameBits(1.0, Round(0.49999999999999994)));
+  EXPECT_IDENTICAL_BITS(1.0, Round(0.49999999999999994));
 }
 
 TEST(Standard_Real, IntegerAndRealParts)
 {
-  EXPECT_TRUE(sameBits(2.0, IntegerPart(2.75)));
-  EXPECT_TRUE(sameBits(-2.0, IntegerPart(-2.75)));
-  EXPECT_TRUE(sameBits(0.75, RealPart(2.75)));
-  EXPECT_TRUE(sameBits(0.75, RealPart(-2.75)));
+  EXPECT_IDENTICAL_BITS(2.0, IntegerPart(2.75));
+  EXPECT_IDENTICAL_BITS(-2.0, IntegerPart(-2.75));
+  EXPECT_IDENTICAL_BITS(0.75, RealPart(2.75));
+  EXPECT_IDENTICAL_BITS(0.75, RealPart(-2.75));
 }
 
 TEST(Standard_Real, RealToIntSaturates)
@@ -391,14 +365,14 @@ TEST(Standard_Real, RealToIntSaturates)
 
 TEST(Standard_Real, MaxAndMinKeepTheFirstOnTiesAndTheSecondWhenUnordered)
 {
-  EXPECT_TRUE(sameBits(0.0, Max(0.0, -0.0)));
-  EXPECT_TRUE(sameBits(-0.0, Max(-0.0, 0.0)));
-  EXPECT_TRUE(sameBits(-0.0, Min(-0.0, 0.0)));
+  EXPECT_IDENTICAL_BITS(0.0, Max(0.0, -0.0));
+  EXPECT_IDENTICAL_BITS(-0.0, Max(-0.0, 0.0));
+  EXPECT_IDENTICAL_BITS(-0.0, Min(-0.0, 0.0));
   // A comparison with NaN is false, so the second argument comes back.
   EXPECT_TRUE(std::isnan(Max(1.0, kNaN)));
-  EXPECT_TRUE(sameBits(1.0, Max(kNaN, 1.0)));
+  EXPECT_IDENTICAL_BITS(1.0, Max(kNaN, 1.0));
   EXPECT_TRUE(std::isnan(Min(1.0, kNaN)));
-  EXPECT_TRUE(sameBits(1.0, Min(kNaN, 1.0)));
+  EXPECT_IDENTICAL_BITS(1.0, Min(kNaN, 1.0));
 }
 
 TEST(Standard_Real, IsEqualMeansCloserThanDblMin)

@@ -20,6 +20,14 @@ inline std::string hex(double theValue)
   return aBuffer;
 }
 
+//! The 64 bits of the double, as stored.
+inline std::uint64_t bits(double theValue)
+{
+  std::uint64_t aBits = 0;
+  std::memcpy(&aBits, &theValue, sizeof(aBits));
+  return aBits;
+}
+
 //! Units in the last place between two doubles (-0 and +0 are one apart); 0 for two NaNs.
 inline std::uint64_t ulps(double theA, double theB)
 {
@@ -37,6 +45,15 @@ inline std::uint64_t ulps(double theA, double theB)
   return aA > aB ? static_cast<std::uint64_t>(aA - aB) : static_cast<std::uint64_t>(aB - aA);
 }
 
+//! "expected 0x1p+0, got 0x1.0000000000001p+0, 1 ulp" ("NaN vs number" in place of the distance), for the
+//! failure messages of tolerance checks.
+inline std::string describe(double theExpected, double theActual)
+{
+  const std::uint64_t aDistance = ulps(theExpected, theActual);
+  return "expected " + hex(theExpected) + ", got " + hex(theActual) + ", "
+         + (aDistance == UINT64_MAX ? std::string("NaN vs number") : std::to_string(aDistance) + " ulp");
+}
+
 //! Success when the two doubles are the same bits (any NaN matches any NaN).
 inline testing::AssertionResult sameBits(double theExpected, double theActual)
 {
@@ -52,6 +69,25 @@ inline testing::AssertionResult sameBits(double theExpected, double theActual)
   return testing::AssertionFailure() << "expected " << hex(theExpected) << ", got " << hex(theActual) << ", "
                                      << (aDistance == UINT64_MAX ? std::string("NaN vs number")
                                                                  : std::to_string(aDistance) + " ulp");
+}
+
+//! Success when the two doubles are the same 64 bits. Stricter than sameBits for NaN only: two NaNs must also
+//! agree in sign and payload.
+inline testing::AssertionResult identicalBits(double theExpected, double theActual)
+{
+  if (bits(theExpected) == bits(theActual))
+  {
+    return testing::AssertionSuccess();
+  }
+  if (std::isnan(theExpected) && std::isnan(theActual))
+  {
+    char aBuffer[96];
+    std::snprintf(aBuffer, sizeof(aBuffer), "expected NaN 0x%016llx, got NaN 0x%016llx",
+                  static_cast<unsigned long long>(bits(theExpected)),
+                  static_cast<unsigned long long>(bits(theActual)));
+    return testing::AssertionFailure() << aBuffer;
+  }
+  return testing::AssertionFailure() << describe(theExpected, theActual);
 }
 
 //! Success when the two doubles are at most theMaxUlps apart.
@@ -85,5 +121,9 @@ testing::AssertionResult sameCoords(const TheCoords& theValue, double theX, doub
 
 //! Bit-exact equality of two doubles, with hex values and the ULP distance on failure.
 #define EXPECT_SAME_BITS(theExpected, theActual) EXPECT_TRUE(::tkml_test::sameBits((theExpected), (theActual)))
+
+//! The same 64 bits, NaN sign and payload included, with hex values and the ULP distance on failure.
+#define EXPECT_IDENTICAL_BITS(theExpected, theActual)                                                          \
+  EXPECT_TRUE(::tkml_test::identicalBits((theExpected), (theActual)))
 
 #endif

@@ -6,11 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <string>
 
 namespace
@@ -23,28 +22,6 @@ namespace
 const double kChainTol = 4.0 * DBL_EPSILON;
 const double kEulerTol = 16.0 * DBL_EPSILON;
 
-std::string hexOf(const double theValue)
-{
-  char aBuf[64];
-  std::snprintf(aBuf, sizeof(aBuf), "%a", theValue);
-  return aBuf;
-}
-
-std::uint64_t orderedBits(const double theValue)
-{
-  std::uint64_t aBits = 0;
-  std::memcpy(&aBits, &theValue, sizeof(aBits));
-  return (aBits & 0x8000000000000000ull) != 0 ? ~aBits + 1 + 0x8000000000000000ull
-                                               : aBits + 0x8000000000000000ull;
-}
-
-std::uint64_t ulpsBetween(const double theA, const double theB)
-{
-  const std::uint64_t anA = orderedBits(theA);
-  const std::uint64_t aB = orderedBits(theB);
-  return anA > aB ? anA - aB : aB - anA;
-}
-
 //! |actual - expected| <= theTol, with hex values and the ULP distance in the failure message.
 ::testing::AssertionResult near(const double theExpected, const double theActual, const double theTol)
 {
@@ -52,21 +29,8 @@ std::uint64_t ulpsBetween(const double theA, const double theB)
   {
     return ::testing::AssertionSuccess();
   }
-  return ::testing::AssertionFailure()
-         << "expected " << hexOf(theExpected) << ", got " << hexOf(theActual) << ", "
-         << ulpsBetween(theExpected, theActual) << " ulp (tolerance " << hexOf(theTol) << ")";
-}
-
-//! Bit-identical values (both NaN also counts).
-::testing::AssertionResult sameBits(const double theExpected, const double theActual)
-{
-  if ((std::isnan(theExpected) && std::isnan(theActual))
-      || std::memcmp(&theExpected, &theActual, sizeof(double)) == 0)
-  {
-    return ::testing::AssertionSuccess();
-  }
-  return ::testing::AssertionFailure() << "expected " << hexOf(theExpected) << ", got "
-                                       << hexOf(theActual);
+  return ::testing::AssertionFailure() << tkml_test::describe(theExpected, theActual) << " (tolerance "
+                                       << tkml_test::hex(theTol) << ")";
 }
 
 ::testing::AssertionResult nearQuat(const gp_Quaternion& theExpected, const gp_Quaternion& theActual,
@@ -79,11 +43,11 @@ std::uint64_t ulpsBetween(const double theA, const double theB)
     if (!(std::fabs(aDiff[aC]) <= theTol))
     {
       return ::testing::AssertionFailure()
-             << "component " << "xyzw"[aC] << ": expected (" << hexOf(theExpected.X()) << ", "
-             << hexOf(theExpected.Y()) << ", " << hexOf(theExpected.Z()) << ", "
-             << hexOf(theExpected.W()) << "), got (" << hexOf(theActual.X()) << ", "
-             << hexOf(theActual.Y()) << ", " << hexOf(theActual.Z()) << ", " << hexOf(theActual.W())
-             << ")";
+             << "component " << "xyzw"[aC] << ": expected (" << tkml_test::hex(theExpected.X()) << ", "
+             << tkml_test::hex(theExpected.Y()) << ", " << tkml_test::hex(theExpected.Z()) << ", "
+             << tkml_test::hex(theExpected.W()) << "), got (" << tkml_test::hex(theActual.X()) << ", "
+             << tkml_test::hex(theActual.Y()) << ", " << tkml_test::hex(theActual.Z()) << ", "
+             << tkml_test::hex(theActual.W()) << ")";
     }
   }
   return ::testing::AssertionSuccess();
@@ -614,8 +578,8 @@ TEST(gp_QuaternionTest, AliasesAndValuesOutsideTheEnumeration)
     EXPECT_TRUE(nearQuat(aRef, aQ, 0.0)) << "value " << anOutside[anO];
     double anA = 0.0, aB = 0.0, aC = 0.0;
     aRef.GetEulerAngles(aSeq, anA, aB, aC);
-    EXPECT_TRUE(sameBits(aRefA, anA));
-    EXPECT_TRUE(sameBits(aRefB, aB));
-    EXPECT_TRUE(sameBits(aRefC, aC));
+    EXPECT_SAME_BITS(aRefA, anA);
+    EXPECT_SAME_BITS(aRefB, aB);
+    EXPECT_SAME_BITS(aRefC, aC);
   }
 }

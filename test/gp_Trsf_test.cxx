@@ -12,12 +12,11 @@
 #include "Standard_ConstructionError.hxx"
 #include "Standard_OutOfRange.hxx"
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <climits>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -25,36 +24,11 @@ namespace
 {
   const double kPi = 3.14159265358979323846;
 
-  //! Distance in units in the last place between two finite doubles.
-  std::int64_t ulpDistance(const double theA, const double theB)
-  {
-    std::int64_t aBitsA, aBitsB;
-    std::memcpy(&aBitsA, &theA, sizeof(double));
-    std::memcpy(&aBitsB, &theB, sizeof(double));
-    if (aBitsA < 0) aBitsA = INT64_MIN - aBitsA;
-    if (aBitsB < 0) aBitsB = INT64_MIN - aBitsB;
-    return aBitsA > aBitsB ? aBitsA - aBitsB : aBitsB - aBitsA;
-  }
-
-  std::string describe(const double theExpected, const double theActual)
-  {
-    char aBuf[160];
-    std::snprintf(aBuf, sizeof(aBuf), "expected %a, got %a, %lld ulp", theExpected, theActual,
-                  static_cast<long long>(ulpDistance(theExpected, theActual)));
-    return aBuf;
-  }
-
-  //! Asserts theActual within theMaxUlp of theExpected, printing both in hex.
-  void expectUlp(const double theExpected, const double theActual, const std::int64_t theMaxUlp)
-  {
-    EXPECT_LE(ulpDistance(theExpected, theActual), theMaxUlp) << describe(theExpected, theActual);
-  }
-
   //! Asserts |theActual - theExpected| <= theTol (used where the expected value is 0 and a few
   //! rounding errors of order DBL_EPSILON times the data size are inherent to the algorithm).
   void expectNear(const double theExpected, const double theActual, const double theTol)
   {
-    EXPECT_LE(std::fabs(theActual - theExpected), theTol) << describe(theExpected, theActual);
+    EXPECT_LE(std::fabs(theActual - theExpected), theTol) << tkml_test::describe(theExpected, theActual);
   }
 
   // Rotations by sin/cos of pi/2 leave cos(pi/2) = 6.1e-17 in the matrix: a few eps of the coordinates.
@@ -77,8 +51,8 @@ namespace
   {
     for (int i = 1; i <= 3; ++i)
     {
-      EXPECT_EQ(theExpected.Coord(i), theActual.Coord(i)) << "coordinate " << i << ": "
-                                                          << describe(theExpected.Coord(i), theActual.Coord(i));
+      EXPECT_EQ(theExpected.Coord(i), theActual.Coord(i))
+        << "coordinate " << i << ": " << tkml_test::describe(theExpected.Coord(i), theActual.Coord(i));
     }
   }
 
@@ -214,7 +188,7 @@ TEST(gp_Trsf, RotationFromQuaternionAndBack)
   gp_XYZ anAxis;
   double aBack = 0.0;
   EXPECT_TRUE(aT.GetRotation(anAxis, aBack));
-  expectUlp(anAngle, aBack, 4);
+  EXPECT_TRUE(tkml_test::withinUlps(anAngle, aBack, 4));
   expectClose(gp_XYZ(0.0, 0.0, 1.0), anAxis, kRoundingTol);
 
   const gp_Quaternion aQBack = aT.GetRotation();
@@ -335,7 +309,7 @@ TEST(gp_Trsf, SetValuesExtractsCubeRootScale)
   aT.SetValues(0.0, -3.0, 0.0, 0.0,
                3.0, 0.0, 0.0, 0.0,
                0.0, 0.0, -3.0, 0.0);
-  expectUlp(-3.0, aT.ScaleFactor(), 1);
+  EXPECT_TRUE(tkml_test::withinUlps(-3.0, aT.ScaleFactor(), 1));
   EXPECT_TRUE(aT.IsNegative());
   expectClose(gp_XYZ(0.0, 3.0, 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)), 4.0 * kRoundingTol);
 }
