@@ -21,9 +21,17 @@
 
 namespace
 {
-// Out of line and opaque to the optimiser, so that the user-side calls below are real calls of the
-// user's unchecked inline members, not constants folded at compile time.
-__attribute__((noinline)) double zero(const double theSeed) { return theSeed * 0.0; }
+// Opaque to the optimiser (GCC's noipa: neither inlined nor analysed across the call), so that the null
+// vectors below are run-time values and the user-side calls really run the user's unchecked inline code.
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((noipa))
+#else
+__attribute__((noinline))
+#endif
+double zero(const double theSeed)
+{
+  return theSeed * 0.0;
+}
 } // namespace
 
 TEST(NoException_CompiledMembers, LibraryConstructsDirectionsWithTheCheck)
