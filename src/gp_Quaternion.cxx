@@ -147,23 +147,33 @@ Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Rea
   return 2.0 * ATan2(theSinPart, theW);
 }
 
-//! The start of both SetRotation overloads, the half-way quaternion trick: (from x to, from . to) is the
-//! double rotation scaled by |from||to|; adding 1 to w after normalizing halves the angle. The cross
-//! product, dot product and normalization are those of gp_Vec and Normalize().
-TKMATHLITE_ALWAYS_INLINE void halfwayRotation(const Standard_Real theFx, const Standard_Real theFy,
-                                              const Standard_Real theFz, const gp_Vec& theVecTo,
-                                              Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ,
-                                              Standard_Real& theW)
+//! Both SetRotation overloads, the half-way quaternion trick: (from x to, from . to) is the double rotation
+//! scaled by |from||to|; adding 1 to w after normalizing halves the angle. The cross product, dot product
+//! and normalization are those of gp_Vec and Normalize(). When w is then at most gp::Resolution() (opposite
+//! vectors), theOppositeAxis(fx, fy, fz, x, y, z) replaces the vector part by an axis orthogonal to from;
+//! the result is normalized once more. The components stay in locals until the one write at the end.
+template <typename TheOppositeAxis>
+TKMATHLITE_ALWAYS_INLINE void setRotationBetween(gp_Quaternion& theQ, const gp_Vec& theVecFrom,
+                                                 const gp_Vec& theVecTo, const TheOppositeAxis& theOppositeAxis)
 {
+  const Standard_Real aFx = theVecFrom.X();
+  const Standard_Real aFy = theVecFrom.Y();
+  const Standard_Real aFz = theVecFrom.Z();
   const Standard_Real aTx = theVecTo.X();
   const Standard_Real aTy = theVecTo.Y();
   const Standard_Real aTz = theVecTo.Z();
-  theX = theFy * aTz - theFz * aTy;
-  theY = theFz * aTx - theFx * aTz;
-  theZ = theFx * aTy - theFy * aTx;
-  theW = theFx * aTx + theFy * aTy + theFz * aTz;
-  normalizeComponents(theX, theY, theZ, theW);
-  theW += 1.0;
+  Standard_Real aX = aFy * aTz - aFz * aTy;
+  Standard_Real aY = aFz * aTx - aFx * aTz;
+  Standard_Real aZ = aFx * aTy - aFy * aTx;
+  Standard_Real aW = aFx * aTx + aFy * aTy + aFz * aTz;
+  normalizeComponents(aX, aY, aZ, aW);
+  aW += 1.0;
+  if (aW <= gp::Resolution())
+  {
+    theOppositeAxis(aFx, aFy, aFz, aX, aY, aZ);
+  }
+  normalizeComponents(aX, aY, aZ, aW);
+  theQ.Set(aX, aY, aZ, aW);
 }
 } // namespace
 
@@ -180,53 +190,40 @@ Standard_Boolean gp_Quaternion::IsEqual(const gp_Quaternion& theOther) const
 
 void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo)
 {
-  // The components stay in locals until the end (see halfwayRotation).
-  const Standard_Real aFx = theVecFrom.X();
-  const Standard_Real aFy = theVecFrom.Y();
-  const Standard_Real aFz = theVecFrom.Z();
-  Standard_Real aX, aY, aZ, aW;
-  halfwayRotation(aFx, aFy, aFz, theVecTo, aX, aY, aZ, aW);
-  if (aW <= gp::Resolution())
-  {
-    // Opposite vectors: any axis orthogonal to theVecFrom will do; pick the better conditioned one.
-    if (aFz * aFz > aFx * aFx)
-    {
-      aX = 0.0;
-      aY = aFz;
-      aZ = -aFy;
-    }
-    else
-    {
-      aX = aFy;
-      aY = -aFx;
-      aZ = 0.0;
-    }
-  }
-  normalizeComponents(aX, aY, aZ, aW);
-  Set(aX, aY, aZ, aW);
+  setRotationBetween(*this, theVecFrom, theVecTo,
+                     [](const Standard_Real theFx, const Standard_Real theFy, const Standard_Real theFz,
+                        Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ) {
+                       // Any axis orthogonal to theVecFrom will do; pick the better conditioned one.
+                       if (theFz * theFz > theFx * theFx)
+                       {
+                         theX = 0.0;
+                         theY = theFz;
+                         theZ = -theFy;
+                       }
+                       else
+                       {
+                         theX = theFy;
+                         theY = -theFx;
+                         theZ = 0.0;
+                       }
+                     });
 }
 
 void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
                                 const gp_Vec& theHelpCrossVec)
 {
-  // As the two-vector overload, components in locals until the end.
-  const Standard_Real aFx = theVecFrom.X();
-  const Standard_Real aFy = theVecFrom.Y();
-  const Standard_Real aFz = theVecFrom.Z();
-  Standard_Real aX, aY, aZ, aW;
-  halfwayRotation(aFx, aFy, aFz, theVecTo, aX, aY, aZ, aW);
-  if (aW <= gp::Resolution())
-  {
-    // Opposite vectors: the caller's helper fixes the plane of the half turn (from x help).
-    const Standard_Real aHx = theHelpCrossVec.X();
-    const Standard_Real aHy = theHelpCrossVec.Y();
-    const Standard_Real aHz = theHelpCrossVec.Z();
-    aX = aFy * aHz - aFz * aHy;
-    aY = aFz * aHx - aFx * aHz;
-    aZ = aFx * aHy - aFy * aHx;
-  }
-  normalizeComponents(aX, aY, aZ, aW);
-  Set(aX, aY, aZ, aW);
+  setRotationBetween(*this, theVecFrom, theVecTo,
+                     [&theHelpCrossVec](const Standard_Real theFx, const Standard_Real theFy,
+                                        const Standard_Real theFz, Standard_Real& theX, Standard_Real& theY,
+                                        Standard_Real& theZ) {
+                       // The caller's helper fixes the plane of the half turn (from x help).
+                       const Standard_Real aHx = theHelpCrossVec.X();
+                       const Standard_Real aHy = theHelpCrossVec.Y();
+                       const Standard_Real aHz = theHelpCrossVec.Z();
+                       theX = theFy * aHz - theFz * aHy;
+                       theY = theFz * aHx - theFx * aHz;
+                       theZ = theFx * aHy - theFy * aHx;
+                     });
 }
 
 void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real theAngle)
