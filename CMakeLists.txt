@@ -53,10 +53,12 @@ if(TKMATHLITE_LTO)
 endif()
 # How the library's sources are compiled, in one place: the shipped target and every second build of the same
 # sources (the namespaced clone of the comparison suite) call this, so the suite checks the bits we ship.
+# The library's own view of the headers (TKMATHLITE_CHECKED_INLINE in Standard_Macro.hxx), for every build of
+# its sources, the fuzz target's (other compiler and options) included.
+set(TKMATHLITE_LIBRARY_DEFINITIONS TKMATHLITE_BUILDING_LIBRARY)
 function(tkmathlite_library_build_settings theTarget)
   target_compile_options(${theTarget} PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS} -Wall -Wextra)
-  # The library's own view of the headers (TKMATHLITE_CHECKED_INLINE in Standard_Macro.hxx).
-  target_compile_definitions(${theTarget} PRIVATE TKMATHLITE_BUILDING_LIBRARY)
+  target_compile_definitions(${theTarget} PRIVATE ${TKMATHLITE_LIBRARY_DEFINITIONS})
   if(TKMATHLITE_LTO_SUPPORTED)
     # Fat objects: a user link without -flto still finds ordinary machine code in the archive.
     set_target_properties(${theTarget} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)

@@ -19,11 +19,6 @@ add_library(tkml_bench_clone_lib STATIC ${TKMATHLITE_SOURCES})
 target_include_directories(tkml_bench_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tkml_bench_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
 tkmathlite_library_build_settings(tkml_bench_clone_lib)
-# The benchmark bodies are linked as a user of the library would link them: with -flto when the library has it.
-set(TKML_BENCH_USER_IPO OFF)
-if(TKMATHLITE_LTO_SUPPORTED)
-  set(TKML_BENCH_USER_IPO ON)
-endif()
 
 # The benchmark bodies, once per side and group: tkml_bench holds the "core" cases, tkml_bench_coverage
 # the "coverage" ones (Bench_Cases.cxx says why they are apart). User code is compiled as a user would:
@@ -55,6 +50,9 @@ foreach(TKML_BENCH_GROUP core coverage)
                  $<TARGET_OBJECTS:${TKML_BENCH_EXE}_clone>)
   target_include_directories(${TKML_BENCH_EXE} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${TKML_BENCH_EXE} PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
-  set_target_properties(${TKML_BENCH_EXE}_occt ${TKML_BENCH_EXE}_clone ${TKML_BENCH_EXE} PROPERTIES
-                        INTERPROCEDURAL_OPTIMIZATION ${TKML_BENCH_USER_IPO})
+  if(TKMATHLITE_LTO_SUPPORTED)
+    # Linked as a user of the library would link them: with -flto when the library has it.
+    set_target_properties(${TKML_BENCH_EXE}_occt ${TKML_BENCH_EXE}_clone ${TKML_BENCH_EXE} PROPERTIES
+                          INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
 endforeach()

@@ -21,7 +21,7 @@ set(TKML_FUZZ_FLAGS ${TKMATHLITE_FP_FLAGS} -g -fno-omit-frame-pointer -fsanitize
 add_library(tkml_fuzz_clone_lib STATIC ${TKMATHLITE_SOURCES})
 target_include_directories(tkml_fuzz_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tkml_fuzz_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_FUZZ_NAMESPACE}
-                           TKMATHLITE_BUILDING_LIBRARY)
+                           ${TKMATHLITE_LIBRARY_DEFINITIONS})
 target_compile_options(tkml_fuzz_clone_lib PRIVATE ${TKML_FUZZ_FLAGS})
 
 add_library(tkml_fuzz_occt_cases OBJECT ${TKML_FUZZ_CASES})
