@@ -12,10 +12,14 @@ static double infinityProbe(cmp::In& in)
 {
   switch (in.pick(6))
   {
-    case 0: return (in.flag() ? 1.0 : -1.0) * 1e100;
-    case 1: return (in.flag() ? 1.0 : -1.0) * std::nextafter(1e100, 0.0);
-    case 2: return (in.flag() ? 1.0 : -1.0) * 2e100;
-    default: return in.real();
+  case 0:
+    return (in.flag() ? 1.0 : -1.0) * 1e100;
+  case 1:
+    return (in.flag() ? 1.0 : -1.0) * std::nextafter(1e100, 0.0);
+  case 2:
+    return (in.flag() ? 1.0 : -1.0) * 2e100;
+  default:
+    return in.real();
   }
 }
 
@@ -56,10 +60,7 @@ CMP_CASE(Precision, "Parametric(Standard_Real, Standard_Real)", random)
   out.put(Precision::Parametric(aP, aT));
 }
 
-CMP_CASE(Precision, "PConfusion(Standard_Real)", random)
-{
-  out.put(Precision::PConfusion(in.real()));
-}
+CMP_CASE(Precision, "PConfusion(Standard_Real)", random) { out.put(Precision::PConfusion(in.real())); }
 
 CMP_CASE_N(Precision, "SquarePConfusion()", random, 10)
 {
@@ -67,20 +68,11 @@ CMP_CASE_N(Precision, "SquarePConfusion()", random, 10)
   out.put(Precision::SquarePConfusion());
 }
 
-CMP_CASE(Precision, "PIntersection(Standard_Real)", random)
-{
-  out.put(Precision::PIntersection(in.real()));
-}
+CMP_CASE(Precision, "PIntersection(Standard_Real)", random) { out.put(Precision::PIntersection(in.real())); }
 
-CMP_CASE(Precision, "PApproximation(Standard_Real)", random)
-{
-  out.put(Precision::PApproximation(in.real()));
-}
+CMP_CASE(Precision, "PApproximation(Standard_Real)", random) { out.put(Precision::PApproximation(in.real())); }
 
-CMP_CASE(Precision, "Parametric(Standard_Real)", random)
-{
-  out.put(Precision::Parametric(in.real()));
-}
+CMP_CASE(Precision, "Parametric(Standard_Real)", random) { out.put(Precision::Parametric(in.real())); }
 
 CMP_CASE_N(Precision, "PConfusion()", random, 10)
 {
@@ -100,10 +92,7 @@ CMP_CASE_N(Precision, "PApproximation()", random, 10)
   out.put(Precision::PApproximation());
 }
 
-CMP_CASE(Precision, "IsInfinite(Standard_Real)", random)
-{
-  out.put(Precision::IsInfinite(infinityProbe(in)));
-}
+CMP_CASE(Precision, "IsInfinite(Standard_Real)", random) { out.put(Precision::IsInfinite(infinityProbe(in))); }
 
 CMP_CASE(Precision, "IsPositiveInfinite(Standard_Real)", random)
 {

@@ -44,24 +44,25 @@ template <typename TheUse>
 static void withFailure(const int theKind, const int theArity, const char* theMessage, const char* theStack,
                         TheUse theUse)
 {
-#define CMP_FAILURE_KIND(theIndex, theClass)                                                   \
-  case theIndex: {                                                                             \
-    if (theArity == 0)                                                                         \
-    {                                                                                          \
-      theClass anError;                                                                        \
-      theUse(static_cast<Standard_Failure&>(anError));                                         \
-    }                                                                                          \
-    else if (theArity == 1)                                                                    \
-    {                                                                                          \
-      theClass anError(theMessage);                                                            \
-      theUse(static_cast<Standard_Failure&>(anError));                                         \
-    }                                                                                          \
-    else                                                                                       \
-    {                                                                                          \
-      theClass anError(theMessage, theStack);                                                  \
-      theUse(static_cast<Standard_Failure&>(anError));                                         \
-    }                                                                                          \
-    return;                                                                                    \
+#define CMP_FAILURE_KIND(theIndex, theClass)                                                                           \
+  case theIndex:                                                                                                       \
+  {                                                                                                                    \
+    if (theArity == 0)                                                                                                 \
+    {                                                                                                                  \
+      theClass anError;                                                                                                \
+      theUse(static_cast<Standard_Failure&>(anError));                                                                 \
+    }                                                                                                                  \
+    else if (theArity == 1)                                                                                            \
+    {                                                                                                                  \
+      theClass anError(theMessage);                                                                                    \
+      theUse(static_cast<Standard_Failure&>(anError));                                                                 \
+    }                                                                                                                  \
+    else                                                                                                               \
+    {                                                                                                                  \
+      theClass anError(theMessage, theStack);                                                                          \
+      theUse(static_cast<Standard_Failure&>(anError));                                                                 \
+    }                                                                                                                  \
+    return;                                                                                                            \
   }
   switch (theKind)
   {
@@ -72,7 +73,8 @@ static void withFailure(const int theKind, const int theArity, const char* theMe
     CMP_FAILURE_KIND(4, Standard_OutOfRange)
     CMP_FAILURE_KIND(5, Standard_NullValue)
     CMP_FAILURE_KIND(6, Standard_NumericError)
-    default: CMP_FAILURE_KIND(7, gp_VectorWithNullMagnitude)
+  default:
+    CMP_FAILURE_KIND(7, gp_VectorWithNullMagnitude)
   }
 #undef CMP_FAILURE_KIND
 }
@@ -83,16 +85,16 @@ static void raiseKind(const int theKind, const bool theUseStream, const char* th
   Standard_SStream aStream;
   aStream << (theMessage != nullptr ? theMessage : "") << " #" << theKind;
   const char* aText = theMessage != nullptr ? theMessage : "";
-#define CMP_RAISE_KIND(theIndex, theClass) \
-  case theIndex:                           \
-    if (theUseStream)                      \
-    {                                      \
-      theClass::Raise(aStream);            \
-    }                                      \
-    else                                   \
-    {                                      \
-      theClass::Raise(aText);              \
-    }                                      \
+#define CMP_RAISE_KIND(theIndex, theClass)                                                                             \
+  case theIndex:                                                                                                       \
+    if (theUseStream)                                                                                                  \
+    {                                                                                                                  \
+      theClass::Raise(aStream);                                                                                        \
+    }                                                                                                                  \
+    else                                                                                                               \
+    {                                                                                                                  \
+      theClass::Raise(aText);                                                                                          \
+    }                                                                                                                  \
     return;
   switch (theKind)
   {
@@ -103,7 +105,8 @@ static void raiseKind(const int theKind, const bool theUseStream, const char* th
     CMP_RAISE_KIND(4, Standard_OutOfRange)
     CMP_RAISE_KIND(5, Standard_NullValue)
     CMP_RAISE_KIND(6, Standard_NumericError)
-    default: CMP_RAISE_KIND(7, gp_VectorWithNullMagnitude)
+  default:
+    CMP_RAISE_KIND(7, gp_VectorWithNullMagnitude)
   }
 #undef CMP_RAISE_KIND
 }
@@ -145,15 +148,42 @@ static int firstCatchingHandler(const Standard_Failure& theFailure)
   {
     const_cast<Standard_Failure&>(theFailure).Reraise();
   }
-  catch (const gp_VectorWithNullMagnitude&) { return 7; }
-  catch (const Standard_OutOfRange&) { return 4; }
-  catch (const Standard_NullValue&) { return 5; }
-  catch (const Standard_RangeError&) { return 3; }
-  catch (const Standard_ConstructionError&) { return 2; }
-  catch (const Standard_DomainError&) { return 1; }
-  catch (const Standard_NumericError&) { return 6; }
-  catch (const Standard_Failure&) { return 0; }
-  catch (...) { return -1; }
+  catch (const gp_VectorWithNullMagnitude&)
+  {
+    return 7;
+  }
+  catch (const Standard_OutOfRange&)
+  {
+    return 4;
+  }
+  catch (const Standard_NullValue&)
+  {
+    return 5;
+  }
+  catch (const Standard_RangeError&)
+  {
+    return 3;
+  }
+  catch (const Standard_ConstructionError&)
+  {
+    return 2;
+  }
+  catch (const Standard_DomainError&)
+  {
+    return 1;
+  }
+  catch (const Standard_NumericError&)
+  {
+    return 6;
+  }
+  catch (const Standard_Failure&)
+  {
+    return 0;
+  }
+  catch (...)
+  {
+    return -1;
+  }
   return -2;
 }
 
@@ -184,12 +214,14 @@ CMP_CASE_N(Standard_Failure, "Standard_Failure(Standard_Failure)", every_class, 
   const int aKind = in.pick(8);
   const char* aMessage = failureMessage(in);
   const char* aStack = failureMessage(in);
-  withFailure(aKind, 2, aMessage, aStack, [&](Standard_Failure& theFailure) {
-    // the copy is a Standard_Failure (sliced); changing the original afterwards leaves it alone
-    const Standard_Failure aCopy(theFailure);
-    theFailure.SetMessageString("changed");
-    emitFailure(out, aCopy);
-  });
+  withFailure(aKind, 2, aMessage, aStack,
+              [&](Standard_Failure& theFailure)
+              {
+                // the copy is a Standard_Failure (sliced); changing the original afterwards leaves it alone
+                const Standard_Failure aCopy(theFailure);
+                theFailure.SetMessageString("changed");
+                emitFailure(out, aCopy);
+              });
 }
 
 // Standard_Failure::operator= is declared in OCCT's header but not exported by TKernel 7.6.3, so a
@@ -205,11 +237,13 @@ CMP_CASE_N(Standard_Failure, "GetMessageString() const", every_class, 200)
 {
   const int aKind = in.pick(8);
   const char* aMessage = failureMessage(in);
-  withFailure(aKind, 1 + in.pick(2), aMessage, "stack", [&](Standard_Failure& theFailure) {
-    const char* aText = theFailure.GetMessageString();
-    out.put(aText != nullptr);
-    out.text(aText != nullptr ? aText : "(null)");
-  });
+  withFailure(aKind, 1 + in.pick(2), aMessage, "stack",
+              [&](Standard_Failure& theFailure)
+              {
+                const char* aText = theFailure.GetMessageString();
+                out.put(aText != nullptr);
+                out.text(aText != nullptr ? aText : "(null)");
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "SetMessageString(Standard_CString)", every_class, 200)
@@ -217,53 +251,60 @@ CMP_CASE_N(Standard_Failure, "SetMessageString(Standard_CString)", every_class, 
   const int aKind = in.pick(8);
   const char* aFirst = failureMessage(in);
   const char* aSecond = failureMessage(in);
-  withFailure(aKind, 1, aFirst, nullptr, [&](Standard_Failure& theFailure) {
-    theFailure.SetMessageString(aSecond);
-    emitFailure(out, theFailure);
-  });
+  withFailure(aKind, 1, aFirst, nullptr,
+              [&](Standard_Failure& theFailure)
+              {
+                theFailure.SetMessageString(aSecond);
+                emitFailure(out, theFailure);
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "GetStackString() const", every_class, 200)
 {
   const int aKind = in.pick(8);
   const char* aStack = failureMessage(in);
-  withFailure(aKind, in.pick(3), "message", aStack, [&](Standard_Failure& theFailure) {
-    const char* aText = theFailure.GetStackString();
-    out.put(aText != nullptr);
-    out.text(aText != nullptr ? aText : "(null)");
-  });
+  withFailure(aKind, in.pick(3), "message", aStack,
+              [&](Standard_Failure& theFailure)
+              {
+                const char* aText = theFailure.GetStackString();
+                out.put(aText != nullptr);
+                out.text(aText != nullptr ? aText : "(null)");
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "SetStackString(Standard_CString)", every_class, 200)
 {
   const int aKind = in.pick(8);
   const char* aStack = failureMessage(in);
-  withFailure(aKind, 2, "message", "first stack", [&](Standard_Failure& theFailure) {
-    theFailure.SetStackString(aStack);
-    emitFailure(out, theFailure);
-  });
+  withFailure(aKind, 2, "message", "first stack",
+              [&](Standard_Failure& theFailure)
+              {
+                theFailure.SetStackString(aStack);
+                emitFailure(out, theFailure);
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "Print(Standard_OStream) const", every_class, 200)
 {
   const int aKind = in.pick(8);
   const char* aMessage = failureMessage(in);
-  withFailure(aKind, in.pick(3), aMessage, "stack", [&](Standard_Failure& theFailure) {
-    out.text(printedWithoutAddress(theFailure));
-  });
+  withFailure(aKind, in.pick(3), aMessage, "stack",
+              [&](Standard_Failure& theFailure) { out.text(printedWithoutAddress(theFailure)); });
 }
 
 CMP_CASE_N(Standard_Failure, "operator<<(Standard_OStream, Standard_Failure)", every_class, 200)
 {
   const int aKind = in.pick(8);
   const char* aMessage = failureMessage(in);
-  withFailure(aKind, 1, aMessage, nullptr, [&](Standard_Failure& theFailure) {
-    std::stringstream aStream;
-    aStream << theFailure << "|";
-    const std::string aText = aStream.str();
-    const std::string::size_type aSeparator = aText.find(" : ");
-    out.text(aSeparator == std::string::npos ? aText : aText.substr(aSeparator + 3));
-  });
+  withFailure(aKind, 1, aMessage, nullptr,
+              [&](Standard_Failure& theFailure)
+              {
+                std::stringstream aStream;
+                aStream << theFailure << "|";
+                const std::string aText = aStream.str();
+                const std::string::size_type aSeparator = aText.find(" : ");
+                out.text(aSeparator == std::string::npos ? aText : aText.substr(aSeparator + 3));
+              });
 }
 
 // ---------------------------------------------------------------- throwing
@@ -304,23 +345,27 @@ CMP_CASE_N(Standard_Failure, "Reraise()", every_class, 200)
   const int aKind = in.pick(8);
   const char* aMessage = failureMessage(in);
   const bool isRethrown = in.flag();
-  withFailure(aKind, 1, aMessage, nullptr, [&](Standard_Failure& theFailure) {
-    out.put(firstCatchingHandler(theFailure));
-    if (isRethrown)
-    {
-      theFailure.Reraise(); // through the base reference: still the most derived class
-    }
-  });
+  withFailure(aKind, 1, aMessage, nullptr,
+              [&](Standard_Failure& theFailure)
+              {
+                out.put(firstCatchingHandler(theFailure));
+                if (isRethrown)
+                {
+                  theFailure.Reraise(); // through the base reference: still the most derived class
+                }
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "Reraise()", sliced_copy, 64)
 {
   // a Standard_Failure copied from a derived one is only a Standard_Failure
   const int aKind = in.pick(8);
-  withFailure(aKind, 1, "m", nullptr, [&](Standard_Failure& theFailure) {
-    Standard_Failure aCopy(theFailure);
-    aCopy.Reraise();
-  });
+  withFailure(aKind, 1, "m", nullptr,
+              [&](Standard_Failure& theFailure)
+              {
+                Standard_Failure aCopy(theFailure);
+                aCopy.Reraise();
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "Reraise(Standard_CString)", every_class, 200)
@@ -328,17 +373,19 @@ CMP_CASE_N(Standard_Failure, "Reraise(Standard_CString)", every_class, 200)
   const int aKind = in.pick(8);
   const char* aFirst = failureMessage(in);
   const char* aSecond = failureMessage(in);
-  withFailure(aKind, 1, aFirst, nullptr, [&](Standard_Failure& theFailure) {
-    try
-    {
-      theFailure.Reraise(aSecond);
-    }
-    catch (const Standard_Failure& theCaught)
-    {
-      emitFailure(out, theCaught);
-      throw;
-    }
-  });
+  withFailure(aKind, 1, aFirst, nullptr,
+              [&](Standard_Failure& theFailure)
+              {
+                try
+                {
+                  theFailure.Reraise(aSecond);
+                }
+                catch (const Standard_Failure& theCaught)
+                {
+                  emitFailure(out, theCaught);
+                  throw;
+                }
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "Reraise(Standard_SStream)", every_class, 200)
@@ -346,19 +393,21 @@ CMP_CASE_N(Standard_Failure, "Reraise(Standard_SStream)", every_class, 200)
   const int aKind = in.pick(8);
   const char* aFirst = failureMessage(in);
   const char* aSecond = failureMessage(in);
-  withFailure(aKind, 1, aFirst, nullptr, [&](Standard_Failure& theFailure) {
-    Standard_SStream aReason;
-    aReason << "reason: " << (aSecond != nullptr ? aSecond : "") << ' ' << aKind;
-    try
-    {
-      theFailure.Reraise(aReason);
-    }
-    catch (const Standard_Failure& theCaught)
-    {
-      emitFailure(out, theCaught);
-      throw;
-    }
-  });
+  withFailure(aKind, 1, aFirst, nullptr,
+              [&](Standard_Failure& theFailure)
+              {
+                Standard_SStream aReason;
+                aReason << "reason: " << (aSecond != nullptr ? aSecond : "") << ' ' << aKind;
+                try
+                {
+                  theFailure.Reraise(aReason);
+                }
+                catch (const Standard_Failure& theCaught)
+                {
+                  emitFailure(out, theCaught);
+                  throw;
+                }
+              });
 }
 
 CMP_CASE_N(Standard_Failure, "Jump()", every_class, 16)

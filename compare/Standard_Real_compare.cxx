@@ -43,9 +43,12 @@ static double arcArgument(cmp::In& in)
 {
   switch (in.pick(4))
   {
-    case 0: return -1.0 + 2.0 * in.unitInterval();
-    case 1: return around(in, 1.0);
-    default: return in.real();
+  case 0:
+    return -1.0 + 2.0 * in.unitInterval();
+  case 1:
+    return around(in, 1.0);
+  default:
+    return in.real();
   }
 }
 
@@ -55,11 +58,15 @@ static double hyperbolicArgument(cmp::In& in)
   static const double kLimit = 710.475860073944; // the largest |x| OCCT accepts
   switch (in.pick(5))
   {
-    case 0: return in.ordinary() * 80.0;
-    case 1:
-    case 2: return around(in, kLimit);
-    case 3: return around(in, 709.782712893384); // ln(DBL_MAX)
-    default: return in.real();
+  case 0:
+    return in.ordinary() * 80.0;
+  case 1:
+  case 2:
+    return around(in, kLimit);
+  case 3:
+    return around(in, 709.782712893384); // ln(DBL_MAX)
+  default:
+    return in.real();
   }
 }
 
@@ -68,10 +75,14 @@ static double nearZeroArgument(cmp::In& in)
 {
   switch (in.pick(4))
   {
-    case 0: return around(in, 0.0);
-    case 1: return around(in, 4.9406564584124654e-324);
-    case 2: return around(in, 1.0);
-    default: return in.real();
+  case 0:
+    return around(in, 0.0);
+  case 1:
+    return around(in, 4.9406564584124654e-324);
+  case 2:
+    return around(in, 1.0);
+  default:
+    return in.real();
   }
 }
 
@@ -99,9 +110,12 @@ static int anyInt(cmp::In& in)
   static const int kValues[] = {0, 1, -1, 2, -2, 3, -3, INT_MAX, INT_MIN, INT_MIN + 1, 46340, 46341, -46341};
   switch (in.pick(3))
   {
-    case 0: return kValues[in.pick(13)];
-    case 1: return in.pick(201) - 100;
-    default: return static_cast<int>(static_cast<std::uint32_t>(in.next()));
+  case 0:
+    return kValues[in.pick(13)];
+  case 1:
+    return in.pick(201) - 100;
+  default:
+    return static_cast<int>(static_cast<std::uint32_t>(in.next()));
   }
 }
 
@@ -152,10 +166,18 @@ CMP_CASE_N(Standard_Real, "NextAfter(Standard_Real, Standard_Real)", random, 600
   double aY = 0.0;
   switch (in.pick(4))
   {
-    case 0: aY = aX; break;
-    case 1: aY = -aX; break;
-    case 2: aY = anyBits(in); break;
-    default: aY = in.real(); break;
+  case 0:
+    aY = aX;
+    break;
+  case 1:
+    aY = -aX;
+    break;
+  case 2:
+    aY = anyBits(in);
+    break;
+  default:
+    aY = in.real();
+    break;
   }
   out.put(NextAfter(aX, aY));
 }
@@ -189,16 +211,56 @@ CMP_CASE_N(Standard_Real, "Sqrt(Standard_Real)", boundary, 4000) { out.put(Sqrt(
 
 // ---------------------------------------------------------------- inline, machine constants
 
-CMP_CASE_N(Standard_Real, "RealSmall()", constant, 1) { (void)in; out.put(RealSmall()); }
-CMP_CASE_N(Standard_Real, "RealDigits()", constant, 1) { (void)in; out.put(RealDigits()); }
-CMP_CASE_N(Standard_Real, "RealEpsilon()", constant, 1) { (void)in; out.put(RealEpsilon()); }
-CMP_CASE_N(Standard_Real, "RealFirst()", constant, 1) { (void)in; out.put(RealFirst()); }
-CMP_CASE_N(Standard_Real, "RealFirst10Exp()", constant, 1) { (void)in; out.put(RealFirst10Exp()); }
-CMP_CASE_N(Standard_Real, "RealLast()", constant, 1) { (void)in; out.put(RealLast()); }
-CMP_CASE_N(Standard_Real, "RealLast10Exp()", constant, 1) { (void)in; out.put(RealLast10Exp()); }
-CMP_CASE_N(Standard_Real, "RealMantissa()", constant, 1) { (void)in; out.put(RealMantissa()); }
-CMP_CASE_N(Standard_Real, "RealRadix()", constant, 1) { (void)in; out.put(RealRadix()); }
-CMP_CASE_N(Standard_Real, "RealSize()", constant, 1) { (void)in; out.put(RealSize()); }
+CMP_CASE_N(Standard_Real, "RealSmall()", constant, 1)
+{
+  (void)in;
+  out.put(RealSmall());
+}
+CMP_CASE_N(Standard_Real, "RealDigits()", constant, 1)
+{
+  (void)in;
+  out.put(RealDigits());
+}
+CMP_CASE_N(Standard_Real, "RealEpsilon()", constant, 1)
+{
+  (void)in;
+  out.put(RealEpsilon());
+}
+CMP_CASE_N(Standard_Real, "RealFirst()", constant, 1)
+{
+  (void)in;
+  out.put(RealFirst());
+}
+CMP_CASE_N(Standard_Real, "RealFirst10Exp()", constant, 1)
+{
+  (void)in;
+  out.put(RealFirst10Exp());
+}
+CMP_CASE_N(Standard_Real, "RealLast()", constant, 1)
+{
+  (void)in;
+  out.put(RealLast());
+}
+CMP_CASE_N(Standard_Real, "RealLast10Exp()", constant, 1)
+{
+  (void)in;
+  out.put(RealLast10Exp());
+}
+CMP_CASE_N(Standard_Real, "RealMantissa()", constant, 1)
+{
+  (void)in;
+  out.put(RealMantissa());
+}
+CMP_CASE_N(Standard_Real, "RealRadix()", constant, 1)
+{
+  (void)in;
+  out.put(RealRadix());
+}
+CMP_CASE_N(Standard_Real, "RealSize()", constant, 1)
+{
+  (void)in;
+  out.put(RealSize());
+}
 
 // ---------------------------------------------------------------- inline, one argument
 
@@ -226,17 +288,33 @@ CMP_CASE_N(Standard_Real, "Epsilon(Standard_Real)", random, 4000)
 //! Values for the rounding helpers: halves, a hair beside them, the int limits, huge and special.
 static double roundingArgument(cmp::In& in)
 {
-  static const double kValues[] = {0.5,           -0.5,          1.5,           2.5,
-                                   0.49999999999999994, -0.49999999999999994, 4503599627370496.5,
-                                   4503599627370497.0, 9007199254740993.0, 2147483647.0,
-                                   2147483647.5,  2147483648.0,  -2147483648.0, -2147483648.5,
-                                   -2147483649.0, 3.4028234663852886e38, 3.4028235677973366e38,
-                                   -3.4028235677973366e38, 1e-46};
+  static const double kValues[] = {0.5,
+                                   -0.5,
+                                   1.5,
+                                   2.5,
+                                   0.49999999999999994,
+                                   -0.49999999999999994,
+                                   4503599627370496.5,
+                                   4503599627370497.0,
+                                   9007199254740993.0,
+                                   2147483647.0,
+                                   2147483647.5,
+                                   2147483648.0,
+                                   -2147483648.0,
+                                   -2147483648.5,
+                                   -2147483649.0,
+                                   3.4028234663852886e38,
+                                   3.4028235677973366e38,
+                                   -3.4028235677973366e38,
+                                   1e-46};
   switch (in.pick(3))
   {
-    case 0: return kValues[in.pick(static_cast<int>(sizeof(kValues) / sizeof(kValues[0])))] * (in.flag() ? 1.0 : -1.0);
-    case 1: return static_cast<double>(in.pick(4001) - 2000) / 4.0;
-    default: return in.real();
+  case 0:
+    return kValues[in.pick(static_cast<int>(sizeof(kValues) / sizeof(kValues[0])))] * (in.flag() ? 1.0 : -1.0);
+  case 1:
+    return static_cast<double>(in.pick(4001) - 2000) / 4.0;
+  default:
+    return in.real();
   }
 }
 
@@ -316,9 +394,21 @@ CMP_CASE(Standard_Integer, "Square(Standard_Integer)", random)
   const int aValue = in.pick(201) - 100 + (in.flag() ? 0 : 46240); // |x| <= 46340: no overflow (undefined)
   out.put(Square(aValue));
 }
-CMP_CASE_N(Standard_Integer, "IntegerFirst()", constant, 1) { (void)in; out.put(IntegerFirst()); }
-CMP_CASE_N(Standard_Integer, "IntegerLast()", constant, 1) { (void)in; out.put(IntegerLast()); }
-CMP_CASE_N(Standard_Integer, "IntegerSize()", constant, 1) { (void)in; out.put(IntegerSize()); }
+CMP_CASE_N(Standard_Integer, "IntegerFirst()", constant, 1)
+{
+  (void)in;
+  out.put(IntegerFirst());
+}
+CMP_CASE_N(Standard_Integer, "IntegerLast()", constant, 1)
+{
+  (void)in;
+  out.put(IntegerLast());
+}
+CMP_CASE_N(Standard_Integer, "IntegerSize()", constant, 1)
+{
+  (void)in;
+  out.put(IntegerSize());
+}
 CMP_CASE(Standard_Integer, "HashCode(Standard_Integer, Standard_Integer)", random)
 {
   const int aValue = anyInt(in);
@@ -337,7 +427,8 @@ CMP_CASE(Standard_Integer, "HashCode(unsigned int, Standard_Integer)", random)
 }
 CMP_CASE(Standard_Integer, "HashCode(long long int, Standard_Integer)", random)
 {
-  const long long int aValue = in.flag() ? static_cast<long long int>(in.next()) : static_cast<long long int>(anyInt(in));
+  const long long int aValue =
+      in.flag() ? static_cast<long long int>(in.next()) : static_cast<long long int>(anyInt(in));
   out.put(HashCode(aValue, positiveBound(in)));
 }
 CMP_CASE(Standard_Integer, "IsEqual(Standard_Utf32Char, Standard_Utf32Char)", random)

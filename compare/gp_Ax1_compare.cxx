@@ -24,17 +24,31 @@ static gp_Ax1 nearlyCoaxial(cmp::In& in, const gp_Ax1& theA)
   double aZ = aP.Z() + aT * aN.Z();
   switch (in.pick(4))
   {
-    case 0: aX += 1e-9; break;
-    case 1: aY -= 1e-5; break;
-    default: break;
+  case 0:
+    aX += 1e-9;
+    break;
+  case 1:
+    aY -= 1e-5;
+    break;
+  default:
+    break;
   }
   double aDX = aN.X(), aDY = aN.Y(), aDZ = aN.Z();
   switch (in.pick(5))
   {
-    case 0: aDX = -aDX; aDY = -aDY; aDZ = -aDZ; break;
-    case 1: aDX += 1e-13; break;
-    case 2: aDZ += 1e-6; break;
-    default: break;
+  case 0:
+    aDX = -aDX;
+    aDY = -aDY;
+    aDZ = -aDZ;
+    break;
+  case 1:
+    aDX += 1e-13;
+    break;
+  case 2:
+    aDZ += 1e-6;
+    break;
+  default:
+    break;
   }
   return gp_Ax1(gp_Pnt(aX, aY, aZ), gp_Dir(aDX, aDY, aDZ));
 }
@@ -82,18 +96,18 @@ CMP_CASE(gp_Ax1, "Location() const", random)
 CMP_CASE(gp_Ax1, "IsCoaxial(gp_Ax1, Standard_Real, Standard_Real) const", random)
 {
   const gp_Ax1 anA = ax1(in);
-  const gp_Ax1 aB  = ax1(in);
+  const gp_Ax1 aB = ax1(in);
   const double anAng = cmp::tolerance(in);
-  const double aLin  = cmp::tolerance(in);
+  const double aLin = cmp::tolerance(in);
   out.put(anA.IsCoaxial(aB, anAng, aLin));
 }
 
 CMP_CASE(gp_Ax1, "IsCoaxial(gp_Ax1, Standard_Real, Standard_Real) const", coaxial)
 {
   const gp_Ax1 anA = ax1(in);
-  const gp_Ax1 aB  = nearlyCoaxial(in, anA);
+  const gp_Ax1 aB = nearlyCoaxial(in, anA);
   const double anAng = cmp::tolerance(in);
-  const double aLin  = cmp::tolerance(in);
+  const double aLin = cmp::tolerance(in);
   out.put(anA.IsCoaxial(aB, anAng, aLin));
   out.put(aB.IsCoaxial(anA, anAng, aLin));
 }
@@ -101,28 +115,28 @@ CMP_CASE(gp_Ax1, "IsCoaxial(gp_Ax1, Standard_Real, Standard_Real) const", coaxia
 CMP_CASE(gp_Ax1, "IsNormal(gp_Ax1, Standard_Real) const", random)
 {
   const gp_Ax1 anA = ax1(in);
-  const gp_Ax1 aB  = ax1(in);
+  const gp_Ax1 aB = ax1(in);
   out.put(anA.IsNormal(aB, cmp::tolerance(in)));
 }
 
 CMP_CASE(gp_Ax1, "IsOpposite(gp_Ax1, Standard_Real) const", random)
 {
   const gp_Ax1 anA = ax1(in);
-  const gp_Ax1 aB  = in.pick(2) == 0 ? anA.Reversed() : ax1(in);
+  const gp_Ax1 aB = in.pick(2) == 0 ? anA.Reversed() : ax1(in);
   out.put(anA.IsOpposite(aB, cmp::tolerance(in)));
 }
 
 CMP_CASE(gp_Ax1, "IsParallel(gp_Ax1, Standard_Real) const", random)
 {
   const gp_Ax1 anA = ax1(in);
-  const gp_Ax1 aB  = in.pick(2) == 0 ? nearlyCoaxial(in, anA) : ax1(in);
+  const gp_Ax1 aB = in.pick(2) == 0 ? nearlyCoaxial(in, anA) : ax1(in);
   out.put(anA.IsParallel(aB, cmp::tolerance(in)));
 }
 
 CMP_CASE(gp_Ax1, "Angle(gp_Ax1) const", random)
 {
   const gp_Ax1 anA = ax1(in);
-  const gp_Ax1 aB  = in.pick(3) == 0 ? nearlyCoaxial(in, anA) : ax1(in);
+  const gp_Ax1 aB = in.pick(3) == 0 ? nearlyCoaxial(in, anA) : ax1(in);
   out.put(anA.Angle(aB));
 }
 
@@ -278,9 +292,6 @@ CMP_CASE(gp_Ax1, "InitFromJson(Standard_SStream, Standard_Integer)", texts)
   readFromText(in, out, ax1(in), kFields, 2);
 }
 
-CMP_CASE(gp_Ax1, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip)
-{
-  roundTrip(in, out, ax1(in));
-}
+CMP_CASE(gp_Ax1, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip) { roundTrip(in, out, ax1(in)); }
 
 CMP_SIDE_END

@@ -96,30 +96,15 @@ CMP_CASE(gp_Ax2, "Angle(gp_Ax2) const", random)
   out.put(aF.Angle(aG));
 }
 
-CMP_CASE(gp_Ax2, "Axis() const", random)
-{
-  emit(out, ax2(in).Axis());
-}
+CMP_CASE(gp_Ax2, "Axis() const", random) { emit(out, ax2(in).Axis()); }
 
-CMP_CASE(gp_Ax2, "Direction() const", random)
-{
-  emit(out, ax2(in).Direction());
-}
+CMP_CASE(gp_Ax2, "Direction() const", random) { emit(out, ax2(in).Direction()); }
 
-CMP_CASE(gp_Ax2, "Location() const", random)
-{
-  emit(out, ax2(in).Location());
-}
+CMP_CASE(gp_Ax2, "Location() const", random) { emit(out, ax2(in).Location()); }
 
-CMP_CASE(gp_Ax2, "XDirection() const", random)
-{
-  emit(out, ax2(in).XDirection());
-}
+CMP_CASE(gp_Ax2, "XDirection() const", random) { emit(out, ax2(in).XDirection()); }
 
-CMP_CASE(gp_Ax2, "YDirection() const", random)
-{
-  emit(out, ax2(in).YDirection());
-}
+CMP_CASE(gp_Ax2, "YDirection() const", random) { emit(out, ax2(in).YDirection()); }
 
 CMP_CASE(gp_Ax2, "IsCoplanar(gp_Ax2, Standard_Real, Standard_Real) const", random)
 {
@@ -297,10 +282,7 @@ CMP_CASE(gp_Ax2, "InitFromJson(Standard_SStream, Standard_Integer)", texts)
   readFromText(in, out, ax2(in), kFields, 4);
 }
 
-CMP_CASE(gp_Ax2, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip)
-{
-  roundTrip(in, out, ax2(in));
-}
+CMP_CASE(gp_Ax2, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip) { roundTrip(in, out, ax2(in)); }
 
 CMP_SIDE_END
 

@@ -19,9 +19,14 @@ static gp_Ax3 frame(cmp::In& in)
   gp_Ax3 aF = ax3(in);
   switch (in.pick(6))
   {
-    case 0: aF.XReverse(); break;
-    case 1: aF.YReverse(); break;
-    default: break;
+  case 0:
+    aF.XReverse();
+    break;
+  case 1:
+    aF.YReverse();
+    break;
+  default:
+    break;
   }
   return aF;
 }
@@ -133,40 +138,19 @@ CMP_CASE(gp_Ax3, "Angle(gp_Ax3) const", random)
   out.put(aF.Angle(aG));
 }
 
-CMP_CASE(gp_Ax3, "Axis() const", random)
-{
-  emit(out, frame(in).Axis());
-}
+CMP_CASE(gp_Ax3, "Axis() const", random) { emit(out, frame(in).Axis()); }
 
-CMP_CASE(gp_Ax3, "Ax2() const", random)
-{
-  emit(out, frame(in).Ax2());
-}
+CMP_CASE(gp_Ax3, "Ax2() const", random) { emit(out, frame(in).Ax2()); }
 
-CMP_CASE(gp_Ax3, "Direction() const", random)
-{
-  emit(out, frame(in).Direction());
-}
+CMP_CASE(gp_Ax3, "Direction() const", random) { emit(out, frame(in).Direction()); }
 
-CMP_CASE(gp_Ax3, "Location() const", random)
-{
-  emit(out, frame(in).Location());
-}
+CMP_CASE(gp_Ax3, "Location() const", random) { emit(out, frame(in).Location()); }
 
-CMP_CASE(gp_Ax3, "XDirection() const", random)
-{
-  emit(out, frame(in).XDirection());
-}
+CMP_CASE(gp_Ax3, "XDirection() const", random) { emit(out, frame(in).XDirection()); }
 
-CMP_CASE(gp_Ax3, "YDirection() const", random)
-{
-  emit(out, frame(in).YDirection());
-}
+CMP_CASE(gp_Ax3, "YDirection() const", random) { emit(out, frame(in).YDirection()); }
 
-CMP_CASE(gp_Ax3, "Direct() const", random)
-{
-  out.put(frame(in).Direct());
-}
+CMP_CASE(gp_Ax3, "Direct() const", random) { out.put(frame(in).Direct()); }
 
 CMP_CASE(gp_Ax3, "IsCoplanar(gp_Ax3, Standard_Real, Standard_Real) const", random)
 {
@@ -324,9 +308,6 @@ CMP_CASE(gp_Ax3, "InitFromJson(Standard_SStream, Standard_Integer)", texts)
   readFromText(in, out, frame(in), kFields, 4);
 }
 
-CMP_CASE(gp_Ax3, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip)
-{
-  roundTrip(in, out, frame(in));
-}
+CMP_CASE(gp_Ax3, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip) { roundTrip(in, out, frame(in)); }
 
 CMP_SIDE_END

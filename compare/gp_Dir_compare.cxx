@@ -18,31 +18,37 @@ gp_Dir relatedDir(cmp::In& in, const gp_Dir& theD)
 {
   switch (in.pick(8))
   {
-    case 0: return theD;
-    case 1: return theD.Reversed();
-    case 2: return gp_Dir(theD.X() + in.ordinary() * 1e-9, theD.Y(), theD.Z() - in.ordinary() * 1e-17);
-    case 3: {
-      // a unit vector at cosine ~ +-kSwitchCos to (1, 0, 0), a few ulps either side
-      double aCos = kSwitchCos;
-      for (int aStep = in.pick(5) - 2; aStep != 0; aStep += (aStep > 0 ? -1 : 1))
-      {
-        aCos = std::nextafter(aCos, aStep > 0 ? 2.0 : 0.0);
-      }
-      if (in.flag())
-      {
-        aCos = -aCos;
-      }
-      return gp_Dir(aCos, std::sqrt(1.0 - aCos * aCos), 0.0);
+  case 0:
+    return theD;
+  case 1:
+    return theD.Reversed();
+  case 2:
+    return gp_Dir(theD.X() + in.ordinary() * 1e-9, theD.Y(), theD.Z() - in.ordinary() * 1e-17);
+  case 3:
+  {
+    // a unit vector at cosine ~ +-kSwitchCos to (1, 0, 0), a few ulps either side
+    double aCos = kSwitchCos;
+    for (int aStep = in.pick(5) - 2; aStep != 0; aStep += (aStep > 0 ? -1 : 1))
+    {
+      aCos = std::nextafter(aCos, aStep > 0 ? 2.0 : 0.0);
     }
-    case 4: {
-      gp_Dir anOther = dir(in);
-      if (!theD.IsParallel(anOther, 1e-6))
-      {
-        return theD.Crossed(anOther);
-      }
-      return anOther;
+    if (in.flag())
+    {
+      aCos = -aCos;
     }
-    default: return dir(in);
+    return gp_Dir(aCos, std::sqrt(1.0 - aCos * aCos), 0.0);
+  }
+  case 4:
+  {
+    gp_Dir anOther = dir(in);
+    if (!theD.IsParallel(anOther, 1e-6))
+    {
+      return theD.Crossed(anOther);
+    }
+    return anOther;
+  }
+  default:
+    return dir(in);
   }
 }
 
@@ -77,15 +83,9 @@ CMP_CASE(gp_Dir, "gp_Dir()", random)
   emit(out, gp_Dir());
 }
 
-CMP_CASE(gp_Dir, "gp_Dir(gp_Vec)", random)
-{
-  emit(out, gp_Dir(vec(in)));
-}
+CMP_CASE(gp_Dir, "gp_Dir(gp_Vec)", random) { emit(out, gp_Dir(vec(in))); }
 
-CMP_CASE(gp_Dir, "gp_Dir(gp_XYZ)", random)
-{
-  emit(out, gp_Dir(xyz(in)));
-}
+CMP_CASE(gp_Dir, "gp_Dir(gp_XYZ)", random) { emit(out, gp_Dir(xyz(in))); }
 
 CMP_CASE(gp_Dir, "gp_Dir(Standard_Real, Standard_Real, Standard_Real)", random)
 {
@@ -166,25 +166,13 @@ CMP_CASE(gp_Dir, "Coord(Standard_Real, Standard_Real, Standard_Real) const", ran
   out.put(aZ);
 }
 
-CMP_CASE(gp_Dir, "X() const", random)
-{
-  out.put(dir(in).X());
-}
+CMP_CASE(gp_Dir, "X() const", random) { out.put(dir(in).X()); }
 
-CMP_CASE(gp_Dir, "Y() const", random)
-{
-  out.put(dir(in).Y());
-}
+CMP_CASE(gp_Dir, "Y() const", random) { out.put(dir(in).Y()); }
 
-CMP_CASE(gp_Dir, "Z() const", random)
-{
-  out.put(dir(in).Z());
-}
+CMP_CASE(gp_Dir, "Z() const", random) { out.put(dir(in).Z()); }
 
-CMP_CASE(gp_Dir, "XYZ() const", random)
-{
-  emit(out, dir(in).XYZ());
-}
+CMP_CASE(gp_Dir, "XYZ() const", random) { emit(out, dir(in).XYZ()); }
 
 CMP_CASE(gp_Dir, "IsEqual(gp_Dir, Standard_Real) const", random)
 {
@@ -321,15 +309,9 @@ CMP_CASE(gp_Dir, "Reverse()", random)
   emit(out, aD);
 }
 
-CMP_CASE(gp_Dir, "Reversed() const", random)
-{
-  emit(out, dir(in).Reversed());
-}
+CMP_CASE(gp_Dir, "Reversed() const", random) { emit(out, dir(in).Reversed()); }
 
-CMP_CASE(gp_Dir, "operator-() const", random)
-{
-  emit(out, -dir(in));
-}
+CMP_CASE(gp_Dir, "operator-() const", random) { emit(out, -dir(in)); }
 
 CMP_CASE(gp_Dir, "Mirror(gp_Dir)", random)
 {

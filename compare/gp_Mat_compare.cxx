@@ -15,8 +15,8 @@ CMP_SIDE_BEGIN
 //! A scalar for Divide: ordinary and special draws, plus values at and around Resolution().
 static double divisor(cmp::In& in)
 {
-  static const double kEdge[] = {0.0, -0.0, 2.2250738585072014e-308, -2.2250738585072014e-308,
-                                 2.2250738585072019e-308, 1e-310, 4.9e-324};
+  static const double kEdge[] = {
+      0.0, -0.0, 2.2250738585072014e-308, -2.2250738585072014e-308, 2.2250738585072019e-308, 1e-310, 4.9e-324};
   return in.pick(4) == 0 ? kEdge[in.pick(7)] : in.real();
 }
 
@@ -35,9 +35,16 @@ static gp_XYZ rotationAxis(cmp::In& in)
 //! An exponent for Power: mostly small, sometimes INT_MIN, INT_MAX and other large ones.
 static int exponent(cmp::In& in) { return in.integer(); }
 
-CMP_CASE(gp_Mat, "gp_Mat()", random) { (void)in; emit(out, gp_Mat()); }
+CMP_CASE(gp_Mat, "gp_Mat()", random)
+{
+  (void)in;
+  emit(out, gp_Mat());
+}
 
-CMP_CASE(gp_Mat, "gp_Mat(Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real)", random)
+CMP_CASE(gp_Mat,
+         "gp_Mat(Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real, Standard_Real, "
+         "Standard_Real, Standard_Real, Standard_Real)",
+         random)
 {
   double a[9];
   for (int i = 0; i < 9; ++i)
@@ -69,7 +76,12 @@ CMP_CASE(gp_Mat, "SetCols(gp_XYZ, gp_XYZ, gp_XYZ)", random)
   emit(out, aM);
 }
 
-CMP_CASE(gp_Mat, "SetCross(gp_XYZ)", random) { gp_Mat aM = mat(in); aM.SetCross(xyz(in)); emit(out, aM); }
+CMP_CASE(gp_Mat, "SetCross(gp_XYZ)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.SetCross(xyz(in));
+  emit(out, aM);
+}
 
 CMP_CASE(gp_Mat, "SetDiagonal(Standard_Real, Standard_Real, Standard_Real)", random)
 {
@@ -79,8 +91,18 @@ CMP_CASE(gp_Mat, "SetDiagonal(Standard_Real, Standard_Real, Standard_Real)", ran
   emit(out, aM);
 }
 
-CMP_CASE(gp_Mat, "SetDot(gp_XYZ)", random) { gp_Mat aM = mat(in); aM.SetDot(xyz(in)); emit(out, aM); }
-CMP_CASE(gp_Mat, "SetIdentity()", random) { gp_Mat aM = mat(in); aM.SetIdentity(); emit(out, aM); }
+CMP_CASE(gp_Mat, "SetDot(gp_XYZ)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.SetDot(xyz(in));
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "SetIdentity()", random)
+{
+  gp_Mat aM = mat(in);
+  aM.SetIdentity();
+  emit(out, aM);
+}
 
 CMP_CASE(gp_Mat, "SetRotation(gp_XYZ, Standard_Real)", random)
 {
@@ -115,7 +137,12 @@ CMP_CASE(gp_Mat, "SetRows(gp_XYZ, gp_XYZ, gp_XYZ)", random)
   emit(out, aM);
 }
 
-CMP_CASE(gp_Mat, "SetScale(Standard_Real)", random) { gp_Mat aM = mat(in); aM.SetScale(in.real()); emit(out, aM); }
+CMP_CASE(gp_Mat, "SetScale(Standard_Real)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.SetScale(in.real());
+  emit(out, aM);
+}
 
 CMP_CASE_N(gp_Mat, "SetValue(Standard_Integer, Standard_Integer, Standard_Real)", indices, 400)
 {
@@ -125,10 +152,18 @@ CMP_CASE_N(gp_Mat, "SetValue(Standard_Integer, Standard_Integer, Standard_Real)"
   emit(out, aM);
 }
 
-CMP_CASE_N(gp_Mat, "Column(Standard_Integer) const", indices, 400) { const gp_Mat aM = mat(in); emit(out, aM.Column(in.index())); }
+CMP_CASE_N(gp_Mat, "Column(Standard_Integer) const", indices, 400)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Column(in.index()));
+}
 CMP_CASE(gp_Mat, "Determinant() const", random) { out.put(mat(in).Determinant()); }
 CMP_CASE(gp_Mat, "Diagonal() const", random) { emit(out, mat(in).Diagonal()); }
-CMP_CASE_N(gp_Mat, "Row(Standard_Integer) const", indices, 400) { const gp_Mat aM = mat(in); emit(out, aM.Row(in.index())); }
+CMP_CASE_N(gp_Mat, "Row(Standard_Integer) const", indices, 400)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Row(in.index()));
+}
 
 CMP_CASE_N(gp_Mat, "Value(Standard_Integer, Standard_Integer) const", indices, 400)
 {
@@ -164,24 +199,66 @@ CMP_CASE(gp_Mat, "IsSingular() const", random) { out.put(mat(in).IsSingular()); 
 CMP_CASE(gp_Mat, "IsSingular() const", zero)
 {
   // Determinants at and around Resolution(), of both signs.
-  static const double kDet[] = {0.0, -0.0, 2.2250738585072014e-308, -2.2250738585072014e-308,
-                                2.2250738585072019e-308, -2.2250738585072019e-308, 1e-310};
+  static const double kDet[] = {
+      0.0,   -0.0, 2.2250738585072014e-308, -2.2250738585072014e-308, 2.2250738585072019e-308, -2.2250738585072019e-308,
+      1e-310};
   gp_Mat aM;
   aM.SetDiagonal(kDet[in.pick(7)], 1.0, 1.0);
   out.put(aM.IsSingular());
 }
 
-CMP_CASE(gp_Mat, "Add(gp_Mat)", random) { gp_Mat aM = mat(in); aM.Add(mat(in)); emit(out, aM); }
-CMP_CASE(gp_Mat, "operator+=(gp_Mat)", random) { gp_Mat aM = mat(in); aM += mat(in); emit(out, aM); }
-CMP_CASE(gp_Mat, "Added(gp_Mat) const", random) { const gp_Mat aM = mat(in); emit(out, aM.Added(mat(in))); }
-CMP_CASE(gp_Mat, "operator+(gp_Mat) const", random) { const gp_Mat aM = mat(in); emit(out, aM + mat(in)); }
+CMP_CASE(gp_Mat, "Add(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Add(mat(in));
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "operator+=(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM += mat(in);
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "Added(gp_Mat) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Added(mat(in)));
+}
+CMP_CASE(gp_Mat, "operator+(gp_Mat) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM + mat(in));
+}
 
-CMP_CASE(gp_Mat, "Divide(Standard_Real)", random) { gp_Mat aM = mat(in); aM.Divide(divisor(in)); emit(out, aM); }
-CMP_CASE(gp_Mat, "operator/=(Standard_Real)", random) { gp_Mat aM = mat(in); aM /= divisor(in); emit(out, aM); }
-CMP_CASE(gp_Mat, "Divided(Standard_Real) const", random) { const gp_Mat aM = mat(in); emit(out, aM.Divided(divisor(in))); }
-CMP_CASE(gp_Mat, "operator/(Standard_Real) const", random) { const gp_Mat aM = mat(in); emit(out, aM / divisor(in)); }
+CMP_CASE(gp_Mat, "Divide(Standard_Real)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Divide(divisor(in));
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "operator/=(Standard_Real)", random)
+{
+  gp_Mat aM = mat(in);
+  aM /= divisor(in);
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "Divided(Standard_Real) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Divided(divisor(in)));
+}
+CMP_CASE(gp_Mat, "operator/(Standard_Real) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM / divisor(in));
+}
 
-CMP_CASE(gp_Mat, "Invert()", random) { gp_Mat aM = mat(in); aM.Invert(); emit(out, aM); }
+CMP_CASE(gp_Mat, "Invert()", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Invert();
+  emit(out, aM);
+}
 CMP_CASE(gp_Mat, "Invert()", zero)
 {
   // Singular input: no exception on either side, inf and NaN entries.
@@ -190,19 +267,75 @@ CMP_CASE(gp_Mat, "Invert()", zero)
   aM.Invert();
   emit(out, aM);
 }
-CMP_CASE(gp_Mat, "Inverted() const", random) { const gp_Mat aM = mat(in); emit(out, aM.Inverted()); emit(out, aM); }
+CMP_CASE(gp_Mat, "Inverted() const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Inverted());
+  emit(out, aM);
+}
 
-CMP_CASE(gp_Mat, "Multiplied(gp_Mat) const", random) { const gp_Mat aM = mat(in); emit(out, aM.Multiplied(mat(in))); }
-CMP_CASE(gp_Mat, "operator*(gp_Mat) const", random) { const gp_Mat aM = mat(in); emit(out, aM * mat(in)); }
-CMP_CASE(gp_Mat, "Multiply(gp_Mat)", random) { gp_Mat aM = mat(in); aM.Multiply(mat(in)); emit(out, aM); }
-CMP_CASE(gp_Mat, "Multiply(gp_Mat)", self) { gp_Mat aM = mat(in); aM.Multiply(aM); emit(out, aM); }
-CMP_CASE(gp_Mat, "operator*=(gp_Mat)", random) { gp_Mat aM = mat(in); aM *= mat(in); emit(out, aM); }
-CMP_CASE(gp_Mat, "PreMultiply(gp_Mat)", random) { gp_Mat aM = mat(in); aM.PreMultiply(mat(in)); emit(out, aM); }
-CMP_CASE(gp_Mat, "PreMultiply(gp_Mat)", self) { gp_Mat aM = mat(in); aM.PreMultiply(aM); emit(out, aM); }
-CMP_CASE(gp_Mat, "Multiplied(Standard_Real) const", random) { const gp_Mat aM = mat(in); emit(out, aM.Multiplied(in.real())); }
-CMP_CASE(gp_Mat, "operator*(Standard_Real) const", random) { const gp_Mat aM = mat(in); emit(out, aM * in.real()); }
-CMP_CASE(gp_Mat, "Multiply(Standard_Real)", random) { gp_Mat aM = mat(in); aM.Multiply(in.real()); emit(out, aM); }
-CMP_CASE(gp_Mat, "operator*=(Standard_Real)", random) { gp_Mat aM = mat(in); aM *= in.real(); emit(out, aM); }
+CMP_CASE(gp_Mat, "Multiplied(gp_Mat) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Multiplied(mat(in)));
+}
+CMP_CASE(gp_Mat, "operator*(gp_Mat) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM * mat(in));
+}
+CMP_CASE(gp_Mat, "Multiply(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Multiply(mat(in));
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "Multiply(gp_Mat)", self)
+{
+  gp_Mat aM = mat(in);
+  aM.Multiply(aM);
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "operator*=(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM *= mat(in);
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "PreMultiply(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.PreMultiply(mat(in));
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "PreMultiply(gp_Mat)", self)
+{
+  gp_Mat aM = mat(in);
+  aM.PreMultiply(aM);
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "Multiplied(Standard_Real) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Multiplied(in.real()));
+}
+CMP_CASE(gp_Mat, "operator*(Standard_Real) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM * in.real());
+}
+CMP_CASE(gp_Mat, "Multiply(Standard_Real)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Multiply(in.real());
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "operator*=(Standard_Real)", random)
+{
+  gp_Mat aM = mat(in);
+  aM *= in.real();
+  emit(out, aM);
+}
 
 CMP_CASE(gp_Mat, "Power(Standard_Integer)", random)
 {
@@ -227,12 +360,39 @@ CMP_CASE(gp_Mat, "Powered(Standard_Integer) const", random)
   emit(out, aM);
 }
 
-CMP_CASE(gp_Mat, "Subtract(gp_Mat)", random) { gp_Mat aM = mat(in); aM.Subtract(mat(in)); emit(out, aM); }
-CMP_CASE(gp_Mat, "operator-=(gp_Mat)", random) { gp_Mat aM = mat(in); aM -= mat(in); emit(out, aM); }
-CMP_CASE(gp_Mat, "Subtracted(gp_Mat) const", random) { const gp_Mat aM = mat(in); emit(out, aM.Subtracted(mat(in))); }
-CMP_CASE(gp_Mat, "operator-(gp_Mat) const", random) { const gp_Mat aM = mat(in); emit(out, aM - mat(in)); }
-CMP_CASE(gp_Mat, "Transpose()", random) { gp_Mat aM = mat(in); aM.Transpose(); emit(out, aM); }
-CMP_CASE(gp_Mat, "Transposed() const", random) { const gp_Mat aM = mat(in); emit(out, aM.Transposed()); }
+CMP_CASE(gp_Mat, "Subtract(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Subtract(mat(in));
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "operator-=(gp_Mat)", random)
+{
+  gp_Mat aM = mat(in);
+  aM -= mat(in);
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "Subtracted(gp_Mat) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Subtracted(mat(in)));
+}
+CMP_CASE(gp_Mat, "operator-(gp_Mat) const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM - mat(in));
+}
+CMP_CASE(gp_Mat, "Transpose()", random)
+{
+  gp_Mat aM = mat(in);
+  aM.Transpose();
+  emit(out, aM);
+}
+CMP_CASE(gp_Mat, "Transposed() const", random)
+{
+  const gp_Mat aM = mat(in);
+  emit(out, aM.Transposed());
+}
 
 CMP_CASE(gp_Mat, "DumpJson(Standard_OStream, Standard_Integer) const", random)
 {
@@ -240,18 +400,38 @@ CMP_CASE(gp_Mat, "DumpJson(Standard_OStream, Standard_Integer) const", random)
   std::stringstream aS;
   switch (in.pick(5))
   {
-    case 0: aS << "{"; break;
-    case 1: aS << "\"a\": 1, "; break;
-    case 2: aS << "\"a\": 1"; break;
-    case 3: { aS << "abc"; std::string aSink; aS >> aSink; break; }
-    default: break;
+  case 0:
+    aS << "{";
+    break;
+  case 1:
+    aS << "\"a\": 1, ";
+    break;
+  case 2:
+    aS << "\"a\": 1";
+    break;
+  case 3:
+  {
+    aS << "abc";
+    std::string aSink;
+    aS >> aSink;
+    break;
+  }
+  default:
+    break;
   }
   switch (in.pick(5))
   {
-    case 0: aS << std::setprecision(17); break;
-    case 1: aS << std::scientific << std::setprecision(in.pick(20)); break;
-    case 2: aS << std::setw(in.pick(20)) << std::left; break;
-    default: break;
+  case 0:
+    aS << std::setprecision(17);
+    break;
+  case 1:
+    aS << std::scientific << std::setprecision(in.pick(20));
+    break;
+  case 2:
+    aS << std::setw(in.pick(20)) << std::left;
+    break;
+  default:
+    break;
   }
   aM.DumpJson(aS, in.pick(3) - 1);
   aM.DumpJson(aS);

@@ -12,10 +12,7 @@ CMP_CASE(gp_Pnt, "gp_Pnt()", random)
   emit(out, gp_Pnt());
 }
 
-CMP_CASE(gp_Pnt, "gp_Pnt(gp_XYZ)", random)
-{
-  emit(out, gp_Pnt(xyz(in)));
-}
+CMP_CASE(gp_Pnt, "gp_Pnt(gp_XYZ)", random) { emit(out, gp_Pnt(xyz(in))); }
 
 CMP_CASE(gp_Pnt, "gp_Pnt(Standard_Real, Standard_Real, Standard_Real)", random)
 {
@@ -83,30 +80,15 @@ CMP_CASE(gp_Pnt, "Coord(Standard_Real, Standard_Real, Standard_Real) const", ran
   out.put(aZ);
 }
 
-CMP_CASE(gp_Pnt, "X() const", random)
-{
-  out.put(pnt(in).X());
-}
+CMP_CASE(gp_Pnt, "X() const", random) { out.put(pnt(in).X()); }
 
-CMP_CASE(gp_Pnt, "Y() const", random)
-{
-  out.put(pnt(in).Y());
-}
+CMP_CASE(gp_Pnt, "Y() const", random) { out.put(pnt(in).Y()); }
 
-CMP_CASE(gp_Pnt, "Z() const", random)
-{
-  out.put(pnt(in).Z());
-}
+CMP_CASE(gp_Pnt, "Z() const", random) { out.put(pnt(in).Z()); }
 
-CMP_CASE(gp_Pnt, "XYZ() const", random)
-{
-  emit(out, pnt(in).XYZ());
-}
+CMP_CASE(gp_Pnt, "XYZ() const", random) { emit(out, pnt(in).XYZ()); }
 
-CMP_CASE(gp_Pnt, "Coord() const", random)
-{
-  emit(out, pnt(in).Coord());
-}
+CMP_CASE(gp_Pnt, "Coord() const", random) { emit(out, pnt(in).Coord()); }
 
 CMP_CASE(gp_Pnt, "ChangeCoord()", random)
 {
@@ -303,10 +285,7 @@ CMP_CASE(gp_Pnt, "Translated(gp_Pnt, gp_Pnt) const", random)
   emit(out, aP.Translated(aP1, aP2));
 }
 
-CMP_CASE(gp_Pnt, "DumpJson(Standard_OStream, Standard_Integer) const", random)
-{
-  dumpEverywhere(in, out, pnt(in), 1);
-}
+CMP_CASE(gp_Pnt, "DumpJson(Standard_OStream, Standard_Integer) const", random) { dumpEverywhere(in, out, pnt(in), 1); }
 
 CMP_CASE(gp_Pnt, "InitFromJson(Standard_SStream, Standard_Integer)", json)
 {

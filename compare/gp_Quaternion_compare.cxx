@@ -35,9 +35,14 @@ void opposedPair(cmp::In& in, gp_Vec& theFrom, gp_Vec& theTo)
   theTo = theFrom * aK;
   switch (in.pick(4))
   {
-    case 0: theTo.SetX(theTo.X() + 1e-17); break;
-    case 1: theTo.SetZ(std::nextafter(theTo.Z(), 10.0)); break;
-    default: break;
+  case 0:
+    theTo.SetX(theTo.X() + 1e-17);
+    break;
+  case 1:
+    theTo.SetZ(std::nextafter(theTo.Z(), 10.0));
+    break;
+  default:
+    break;
   }
 }
 
@@ -49,11 +54,20 @@ double lockAngle(cmp::In& in)
   double aBeta = kLocks[in.pick(6)];
   switch (in.pick(6))
   {
-    case 0: aBeta = std::nextafter(aBeta, 10.0); break;
-    case 1: aBeta = std::nextafter(aBeta, -10.0); break;
-    case 2: aBeta += (in.flag() ? 1.0 : -1.0) * 1e-15; break;
-    case 3: aBeta += (in.flag() ? 1.0 : -1.0) * 1e-8; break;
-    default: break;
+  case 0:
+    aBeta = std::nextafter(aBeta, 10.0);
+    break;
+  case 1:
+    aBeta = std::nextafter(aBeta, -10.0);
+    break;
+  case 2:
+    aBeta += (in.flag() ? 1.0 : -1.0) * 1e-15;
+    break;
+  case 3:
+    aBeta += (in.flag() ? 1.0 : -1.0) * 1e-8;
+    break;
+  default:
+    break;
   }
   return aBeta;
 }
@@ -128,15 +142,9 @@ CMP_CASE(gp_Quaternion, "gp_Quaternion(gp_Vec, Standard_Real)", random)
   emit(out, gp_Quaternion(anAxis, anAngle));
 }
 
-CMP_CASE(gp_Quaternion, "gp_Quaternion(gp_Mat)", rotmat)
-{
-  emit(out, gp_Quaternion(rotmat(in)));
-}
+CMP_CASE(gp_Quaternion, "gp_Quaternion(gp_Mat)", rotmat) { emit(out, gp_Quaternion(rotmat(in))); }
 
-CMP_CASE(gp_Quaternion, "gp_Quaternion(gp_Mat)", general)
-{
-  emit(out, gp_Quaternion(mat(in)));
-}
+CMP_CASE(gp_Quaternion, "gp_Quaternion(gp_Mat)", general) { emit(out, gp_Quaternion(mat(in))); }
 
 CMP_CASE(gp_Quaternion, "IsEqual(gp_Quaternion) const", random)
 {
@@ -150,8 +158,8 @@ CMP_CASE(gp_Quaternion, "IsEqual(gp_Quaternion) const", near)
 {
   // Components a resolution or a denormal apart: the <= gp::Resolution() boundary.
   const gp_Quaternion aP = anyQuat(in);
-  static const double kNudges[] = {0.0, DBL_MIN, -DBL_MIN, 2 * DBL_MIN, 4.9e-324, -4.9e-324,
-                                   DBL_MIN * (1 + DBL_EPSILON)};
+  static const double kNudges[] = {
+      0.0, DBL_MIN, -DBL_MIN, 2 * DBL_MIN, 4.9e-324, -4.9e-324, DBL_MIN * (1 + DBL_EPSILON)};
   const double aN[4] = {kNudges[in.pick(7)], kNudges[in.pick(7)], kNudges[in.pick(7)], kNudges[in.pick(7)]};
   const gp_Quaternion aQ(aP.X() + aN[0], aP.Y() + aN[1], aP.Z() + aN[2], aP.W() + aN[3]);
   out.put(aP.IsEqual(aQ));
@@ -240,10 +248,7 @@ CMP_CASE(gp_Quaternion, "SetMatrix(gp_Mat)", general)
   emit(out, aQ);
 }
 
-CMP_CASE(gp_Quaternion, "GetMatrix() const", random)
-{
-  emit(out, anyQuat(in).GetMatrix());
-}
+CMP_CASE(gp_Quaternion, "GetMatrix() const", random) { emit(out, anyQuat(in).GetMatrix()); }
 
 CMP_CASE(gp_Quaternion, "SetEulerAngles(gp_EulerSequence, Standard_Real, Standard_Real, Standard_Real)", random)
 {
@@ -279,7 +284,8 @@ CMP_CASE(gp_Quaternion, "GetEulerAngles(gp_EulerSequence, Standard_Real, Standar
   emitEuler(out, aQ, seq(in));
 }
 
-CMP_CASE_N(gp_Quaternion, "GetEulerAngles(gp_EulerSequence, Standard_Real, Standard_Real, Standard_Real) const", gimbal, 6000)
+CMP_CASE_N(gp_Quaternion, "GetEulerAngles(gp_EulerSequence, Standard_Real, Standard_Real, Standard_Real) const", gimbal,
+           6000)
 {
   // Built at (or a hair beside) a lock in one order, read back in the same order or another one.
   const gp_EulerSequence aSeq = seq(in);
@@ -295,7 +301,8 @@ CMP_CASE_N(gp_Quaternion, "GetEulerAngles(gp_EulerSequence, Standard_Real, Stand
   emitEuler(out, aQ, in.pick(4) == 0 ? seq(in) : aSeq);
 }
 
-CMP_CASE_N(gp_Quaternion, "GetEulerAngles(gp_EulerSequence, Standard_Real, Standard_Real, Standard_Real) const", zero, 200)
+CMP_CASE_N(gp_Quaternion, "GetEulerAngles(gp_EulerSequence, Standard_Real, Standard_Real, Standard_Real) const", zero,
+           200)
 {
   emitEuler(out, gp_Quaternion(0.0, 0.0, 0.0, 0.0), seq(in));
 }

@@ -31,78 +31,97 @@ static gp_Trsf trsfOfKind(cmp::In& in, const int theKind)
   gp_Trsf aT;
   switch (theKind)
   {
-    case 0: break;
-    case 1: {
-      switch (in.pick(4))
-      {
-        case 0: aT.SetRotation(quat(in)); break;
-        case 1: {
-          aT.SetRotation(quat(in));
-          aT.SetTranslationPart(gp_Vec(in.flag() ? -0.0 : 0.0, 0.0, in.flag() ? -0.0 : 1e-170));
-          break;
-        }
-        default: {
-          const gp_Ax1 anAxis = ax1(in);
-          aT.SetRotation(anAxis, in.angle());
-          break;
-        }
-      }
+  case 0:
+    break;
+  case 1:
+  {
+    switch (in.pick(4))
+    {
+    case 0:
+      aT.SetRotation(quat(in));
+      break;
+    case 1:
+    {
+      aT.SetRotation(quat(in));
+      aT.SetTranslationPart(gp_Vec(in.flag() ? -0.0 : 0.0, 0.0, in.flag() ? -0.0 : 1e-170));
       break;
     }
-    case 2: aT.SetTranslation(vec(in)); break;
-    case 3: aT.SetMirror(pnt(in)); break;
-    case 4: aT.SetMirror(ax1(in)); break;
-    case 5: aT.SetMirror(ax2(in)); break;
-    case 6: {
-      const gp_Pnt aP = pnt(in);
-      aT.SetScale(aP, in.pick(3) == 0 ? in.ordinary() : in.real());
+    default:
+    {
+      const gp_Ax1 anAxis = ax1(in);
+      aT.SetRotation(anAxis, in.angle());
       break;
     }
-    case 7: {
-      switch (in.pick(4))
-      {
-        case 0: {
-          const gp_Ax3 aFrom = ax3(in);
-          const gp_Ax3 aTo = ax3(in);
-          aT.SetTransformation(aFrom, aTo);
-          break;
-        }
-        case 1: {
-          const gp_Quaternion aQ = quat(in);
-          aT.SetTransformation(aQ, vec(in));
-          break;
-        }
-        default: aT = trsf(in); aT.SetForm(gp_CompoundTrsf); break;
-      }
-      if (in.pick(3) == 0)
-      {
-        aT.SetScaleFactor(in.pick(2) == 0 ? in.ordinary() : in.real());
-      }
+    }
+    break;
+  }
+  case 2:
+    aT.SetTranslation(vec(in));
+    break;
+  case 3:
+    aT.SetMirror(pnt(in));
+    break;
+  case 4:
+    aT.SetMirror(ax1(in));
+    break;
+  case 5:
+    aT.SetMirror(ax2(in));
+    break;
+  case 6:
+  {
+    const gp_Pnt aP = pnt(in);
+    aT.SetScale(aP, in.pick(3) == 0 ? in.ordinary() : in.real());
+    break;
+  }
+  case 7:
+  {
+    switch (in.pick(4))
+    {
+    case 0:
+    {
+      const gp_Ax3 aFrom = ax3(in);
+      const gp_Ax3 aTo = ax3(in);
+      aT.SetTransformation(aFrom, aTo);
       break;
     }
-    case 8: aT = trsf(in); aT.SetForm(gp_Other); break;
-    default: {
-      static const int kOutside[] = {-1, 9, 12, 100};
+    case 1:
+    {
+      const gp_Quaternion aQ = quat(in);
+      aT.SetTransformation(aQ, vec(in));
+      break;
+    }
+    default:
       aT = trsf(in);
-      aT.SetForm(trsfForm(kOutside[in.pick(4)]));
+      aT.SetForm(gp_CompoundTrsf);
       break;
     }
+    if (in.pick(3) == 0)
+    {
+      aT.SetScaleFactor(in.pick(2) == 0 ? in.ordinary() : in.real());
+    }
+    break;
+  }
+  case 8:
+    aT = trsf(in);
+    aT.SetForm(gp_Other);
+    break;
+  default:
+  {
+    static const int kOutside[] = {-1, 9, 12, 100};
+    aT = trsf(in);
+    aT.SetForm(trsfForm(kOutside[in.pick(4)]));
+    break;
+  }
   }
   return aT;
 }
 
 //! The transformation of the kind the case index selects (the cases walk through every kind in turn).
-static gp_Trsf trsfOfCase(cmp::In& in)
-{
-  return trsfOfKind(in, in.caseIndex() % kTrsfKinds);
-}
+static gp_Trsf trsfOfCase(cmp::In& in) { return trsfOfKind(in, in.caseIndex() % kTrsfKinds); }
 
 //! The second of a pair: its kind changes every kTrsfKinds cases, so that trsfOfCase() then
 //! pairedTrsfOfCase() meet every pair of kinds.
-static gp_Trsf pairedTrsfOfCase(cmp::In& in)
-{
-  return trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
-}
+static gp_Trsf pairedTrsfOfCase(cmp::In& in) { return trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds); }
 
 //! A transformation of any kind: the harness builder, or one of trsfOfKind's.
 static gp_Trsf anyTrsf(cmp::In& in)
@@ -124,8 +143,19 @@ static void emitAndRethrow(cmp::Out& out, const gp_Trsf& theT)
 //! A scale factor that hits every test of SetScaleFactor: +-1 exactly or a hair off, +-DBL_MIN, 0, draws.
 static double scaleFactor(cmp::In& in)
 {
-  static const double kNear[] = {1.0, -1.0, 1.0 + DBL_EPSILON, 1.0 - DBL_EPSILON / 2, -1.0 - DBL_EPSILON,
-                                 DBL_MIN, -DBL_MIN, 2.0 * DBL_MIN, 0.0, -0.0, 2.0, -2.0, 0.5};
+  static const double kNear[] = {1.0,
+                                 -1.0,
+                                 1.0 + DBL_EPSILON,
+                                 1.0 - DBL_EPSILON / 2,
+                                 -1.0 - DBL_EPSILON,
+                                 DBL_MIN,
+                                 -DBL_MIN,
+                                 2.0 * DBL_MIN,
+                                 0.0,
+                                 -0.0,
+                                 2.0,
+                                 -2.0,
+                                 0.5};
   if (in.pick(2) == 0)
   {
     return kNear[in.pick(static_cast<int>(sizeof(kNear) / sizeof(kNear[0])))];
@@ -149,44 +179,48 @@ static void coefficients(cmp::In& in, double theA[12])
 {
   switch (in.pick(4))
   {
-    case 0: {
-      const gp_Mat aR = rotmat(in);
-      const double aS = in.pick(2) == 0 ? in.ordinary() : in.real();
-      for (int i = 0; i < 3; ++i)
+  case 0:
+  {
+    const gp_Mat aR = rotmat(in);
+    const double aS = in.pick(2) == 0 ? in.ordinary() : in.real();
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
       {
-        for (int j = 0; j < 3; ++j)
-        {
-          theA[4 * i + j] = aS * aR.Value(i + 1, j + 1);
-        }
-        theA[4 * i + 3] = in.real();
+        theA[4 * i + j] = aS * aR.Value(i + 1, j + 1);
       }
-      return;
+      theA[4 * i + 3] = in.real();
     }
-    case 1: {
-      for (int i = 0; i < 12; ++i)
-      {
-        theA[i] = (i % 5 == 0 ? 1.0 : 0.0) + 1e-3 * in.ordinary();
-      }
-      return;
+    return;
+  }
+  case 1:
+  {
+    for (int i = 0; i < 12; ++i)
+    {
+      theA[i] = (i % 5 == 0 ? 1.0 : 0.0) + 1e-3 * in.ordinary();
     }
-    case 2: {
-      for (int i = 0; i < 12; ++i)
-      {
-        theA[i] = in.real();
-      }
-      // second row a multiple of the first: a null determinant
-      theA[4] = 2.0 * theA[0];
-      theA[5] = 2.0 * theA[1];
-      theA[6] = 2.0 * theA[2];
-      return;
+    return;
+  }
+  case 2:
+  {
+    for (int i = 0; i < 12; ++i)
+    {
+      theA[i] = in.real();
     }
-    default: {
-      for (int i = 0; i < 12; ++i)
-      {
-        theA[i] = in.pick(3) == 0 ? in.ordinary() : in.real();
-      }
-      return;
+    // second row a multiple of the first: a null determinant
+    theA[4] = 2.0 * theA[0];
+    theA[5] = 2.0 * theA[1];
+    theA[6] = 2.0 * theA[2];
+    return;
+  }
+  default:
+  {
+    for (int i = 0; i < 12; ++i)
+    {
+      theA[i] = in.pick(3) == 0 ? in.ordinary() : in.real();
     }
+    return;
+  }
   }
 }
 
@@ -319,9 +353,15 @@ CMP_CASE(gp_Trsf, "SetTranslationPart(gp_Vec)", forms)
   gp_Vec aV;
   switch (in.pick(4))
   {
-    case 0: aV = gp_Vec(0.0, in.flag() ? -0.0 : 0.0, 0.0); break;
-    case 1: aV = gp_Vec(1e-155 * in.ordinary(), 0.0, 1e-160); break;
-    default: aV = vec(in); break;
+  case 0:
+    aV = gp_Vec(0.0, in.flag() ? -0.0 : 0.0, 0.0);
+    break;
+  case 1:
+    aV = gp_Vec(1e-155 * in.ordinary(), 0.0, 1e-160);
+    break;
+  default:
+    aV = vec(in);
+    break;
   }
   aT.SetTranslationPart(aV);
   emit(out, aT);
@@ -595,10 +635,19 @@ CMP_CASE_N(gp_Trsf, "DumpJson(Standard_OStream, Standard_Integer) const", stream
   std::ostringstream anOStream;
   switch (in.pick(4))
   {
-    case 0: aStream << std::setprecision(17); anOStream << std::setprecision(17); break;
-    case 1: aStream << "{"; break;
-    case 2: aStream << "\"before\": 1"; anOStream << "x"; break;
-    default: break;
+  case 0:
+    aStream << std::setprecision(17);
+    anOStream << std::setprecision(17);
+    break;
+  case 1:
+    aStream << "{";
+    break;
+  case 2:
+    aStream << "\"before\": 1";
+    anOStream << "x";
+    break;
+  default:
+    break;
   }
   aT.DumpJson(aStream, aDepth);
   aT.DumpJson(anOStream, aDepth);
@@ -624,19 +673,27 @@ static std::string jsonText(cmp::In& in, const gp_Trsf& theT)
   }
   switch (in.pick(6))
   {
-    case 0: aText = aText.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aText.size()) + 1))); break;
-    case 1: {
-      // replace one character by a letter, a comma or a bracket
-      static const char kRepl[] = {'x', ',', ']', '[', ' ', '"', '-', '9'};
-      if (!aText.empty())
-      {
-        aText[static_cast<size_t>(in.pick(static_cast<int>(aText.size())))] = kRepl[in.pick(8)];
-      }
-      break;
+  case 0:
+    aText = aText.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aText.size()) + 1)));
+    break;
+  case 1:
+  {
+    // replace one character by a letter, a comma or a bracket
+    static const char kRepl[] = {'x', ',', ']', '[', ' ', '"', '-', '9'};
+    if (!aText.empty())
+    {
+      aText[static_cast<size_t>(in.pick(static_cast<int>(aText.size())))] = kRepl[in.pick(8)];
     }
-    case 2: aText = "{" + aText + "}"; break;
-    case 3: aText = "\"gp_Trsf\": " + aText; break;
-    default: break;
+    break;
+  }
+  case 2:
+    aText = "{" + aText + "}";
+    break;
+  case 3:
+    aText = "\"gp_Trsf\": " + aText;
+    break;
+  default:
+    break;
   }
   return aText;
 }

@@ -15,15 +15,20 @@ gp_Vec relatedVec(cmp::In& in, const gp_Vec& theV)
 {
   switch (in.pick(7))
   {
-    case 0: return theV.Multiplied(1.0 + in.ordinary() * 1e-12);
-    case 1: return theV.Multiplied(-in.ordinary());
-    case 2: return gp_Vec(0.0, 0.0, 0.0);
-    case 3: {
-      gp_Vec aBent = theV;
-      aBent.SetX(theV.X() + in.ordinary() * 1e-9);
-      return aBent;
-    }
-    default: return vec(in);
+  case 0:
+    return theV.Multiplied(1.0 + in.ordinary() * 1e-12);
+  case 1:
+    return theV.Multiplied(-in.ordinary());
+  case 2:
+    return gp_Vec(0.0, 0.0, 0.0);
+  case 3:
+  {
+    gp_Vec aBent = theV;
+    aBent.SetX(theV.X() + in.ordinary() * 1e-9);
+    return aBent;
+  }
+  default:
+    return vec(in);
   }
 }
 
@@ -32,10 +37,14 @@ double linearTol(cmp::In& in)
 {
   switch (in.pick(5))
   {
-    case 0: return 0.0;
-    case 1: return 1e-7;
-    case 2: return std::fabs(in.ordinary());
-    default: return in.real();
+  case 0:
+    return 0.0;
+  case 1:
+    return 1e-7;
+  case 2:
+    return std::fabs(in.ordinary());
+  default:
+    return in.real();
   }
 }
 
@@ -47,15 +56,9 @@ CMP_CASE(gp_Vec, "gp_Vec()", random)
   emit(out, gp_Vec());
 }
 
-CMP_CASE(gp_Vec, "gp_Vec(gp_Dir)", random)
-{
-  emit(out, gp_Vec(dir(in)));
-}
+CMP_CASE(gp_Vec, "gp_Vec(gp_Dir)", random) { emit(out, gp_Vec(dir(in))); }
 
-CMP_CASE(gp_Vec, "gp_Vec(gp_XYZ)", random)
-{
-  emit(out, gp_Vec(xyz(in)));
-}
+CMP_CASE(gp_Vec, "gp_Vec(gp_XYZ)", random) { emit(out, gp_Vec(xyz(in))); }
 
 CMP_CASE(gp_Vec, "gp_Vec(Standard_Real, Standard_Real, Standard_Real)", random)
 {
@@ -131,25 +134,13 @@ CMP_CASE(gp_Vec, "Coord(Standard_Real, Standard_Real, Standard_Real) const", ran
   out.put(aZ);
 }
 
-CMP_CASE(gp_Vec, "X() const", random)
-{
-  out.put(vec(in).X());
-}
+CMP_CASE(gp_Vec, "X() const", random) { out.put(vec(in).X()); }
 
-CMP_CASE(gp_Vec, "Y() const", random)
-{
-  out.put(vec(in).Y());
-}
+CMP_CASE(gp_Vec, "Y() const", random) { out.put(vec(in).Y()); }
 
-CMP_CASE(gp_Vec, "Z() const", random)
-{
-  out.put(vec(in).Z());
-}
+CMP_CASE(gp_Vec, "Z() const", random) { out.put(vec(in).Z()); }
 
-CMP_CASE(gp_Vec, "XYZ() const", random)
-{
-  emit(out, vec(in).XYZ());
-}
+CMP_CASE(gp_Vec, "XYZ() const", random) { emit(out, vec(in).XYZ()); }
 
 CMP_CASE(gp_Vec, "IsEqual(gp_Vec, Standard_Real, Standard_Real) const", random)
 {
@@ -172,10 +163,17 @@ CMP_CASE(gp_Vec, "IsEqual(gp_Vec, Standard_Real, Standard_Real) const", near)
   double aLin = 1e-7;
   switch (in.pick(4))
   {
-    case 0: aLin = std::fabs(aV.Magnitude() - anOther.Magnitude()); break;
-    case 1: aLin = aV.Magnitude(); break;
-    case 2: aLin = anOther.Magnitude(); break;
-    default: break;
+  case 0:
+    aLin = std::fabs(aV.Magnitude() - anOther.Magnitude());
+    break;
+  case 1:
+    aLin = aV.Magnitude();
+    break;
+  case 2:
+    aLin = anOther.Magnitude();
+    break;
+  default:
+    break;
   }
   const double anAng = in.pick(2) == 0 ? 1e-9 : std::fabs(in.ordinary());
   out.put(aV.IsEqual(anOther, aLin, anAng));
@@ -229,23 +227,24 @@ CMP_CASE(gp_Vec, "AngleWithRef(gp_Vec, gp_Vec) const", random)
   gp_Vec aRef = aV.Crossed(anOther);
   switch (in.pick(4))
   {
-    case 0: aRef.Reverse(); break;
-    case 1: aRef = vec(in); break;
-    case 2: aRef = relatedVec(in, aV); break;
-    default: break;
+  case 0:
+    aRef.Reverse();
+    break;
+  case 1:
+    aRef = vec(in);
+    break;
+  case 2:
+    aRef = relatedVec(in, aV);
+    break;
+  default:
+    break;
   }
   out.put(aV.AngleWithRef(anOther, aRef));
 }
 
-CMP_CASE(gp_Vec, "Magnitude() const", random)
-{
-  out.put(vec(in).Magnitude());
-}
+CMP_CASE(gp_Vec, "Magnitude() const", random) { out.put(vec(in).Magnitude()); }
 
-CMP_CASE(gp_Vec, "SquareMagnitude() const", random)
-{
-  out.put(vec(in).SquareMagnitude());
-}
+CMP_CASE(gp_Vec, "SquareMagnitude() const", random) { out.put(vec(in).SquareMagnitude()); }
 
 CMP_CASE(gp_Vec, "Add(gp_Vec)", random)
 {
@@ -455,15 +454,9 @@ CMP_CASE(gp_Vec, "Reverse()", random)
   emit(out, aV);
 }
 
-CMP_CASE(gp_Vec, "Reversed() const", random)
-{
-  emit(out, vec(in).Reversed());
-}
+CMP_CASE(gp_Vec, "Reversed() const", random) { emit(out, vec(in).Reversed()); }
 
-CMP_CASE(gp_Vec, "operator-() const", random)
-{
-  emit(out, -vec(in));
-}
+CMP_CASE(gp_Vec, "operator-() const", random) { emit(out, -vec(in)); }
 
 CMP_CASE(gp_Vec, "SetLinearForm(Standard_Real, gp_Vec, Standard_Real, gp_Vec, Standard_Real, gp_Vec, gp_Vec)", random)
 {
@@ -671,9 +664,6 @@ CMP_CASE(gp_Vec, "Transformed(gp_Trsf) const", random)
   emit(out, aV.Transformed(aT));
 }
 
-CMP_CASE(gp_Vec, "DumpJson(Standard_OStream, Standard_Integer) const", random)
-{
-  dumpEverywhere(in, out, vec(in), 2);
-}
+CMP_CASE(gp_Vec, "DumpJson(Standard_OStream, Standard_Integer) const", random) { dumpEverywhere(in, out, vec(in), 2); }
 
 CMP_SIDE_END

@@ -16,11 +16,16 @@ static double xyzTolerance(cmp::In& in)
 {
   switch (in.pick(6))
   {
-    case 0: return 0.0;
-    case 1: return 1e-7;
-    case 2: return std::fabs(in.ordinary());
-    case 3: return in.pick(2) == 0 ? std::nan("") : HUGE_VAL;
-    default: return in.real();
+  case 0:
+    return 0.0;
+  case 1:
+    return 1e-7;
+  case 2:
+    return std::fabs(in.ordinary());
+  case 3:
+    return in.pick(2) == 0 ? std::nan("") : HUGE_VAL;
+  default:
+    return in.real();
   }
 }
 
@@ -38,7 +43,11 @@ static gp_XYZ nearXYZ(cmp::In& in, const gp_XYZ& theV, const double theTol)
   return aW;
 }
 
-CMP_CASE(gp_XYZ, "gp_XYZ()", random) { (void)in; emit(out, gp_XYZ()); }
+CMP_CASE(gp_XYZ, "gp_XYZ()", random)
+{
+  (void)in;
+  emit(out, gp_XYZ());
+}
 
 CMP_CASE(gp_XYZ, "gp_XYZ(Standard_Real, Standard_Real, Standard_Real)", random)
 {
@@ -63,9 +72,24 @@ CMP_CASE_N(gp_XYZ, "SetCoord(Standard_Integer, Standard_Real)", indices, 400)
   emit(out, aV);
 }
 
-CMP_CASE(gp_XYZ, "SetX(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV.SetX(in.real()); emit(out, aV); }
-CMP_CASE(gp_XYZ, "SetY(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV.SetY(in.real()); emit(out, aV); }
-CMP_CASE(gp_XYZ, "SetZ(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV.SetZ(in.real()); emit(out, aV); }
+CMP_CASE(gp_XYZ, "SetX(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.SetX(in.real());
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "SetY(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.SetY(in.real());
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "SetZ(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.SetZ(in.real());
+  emit(out, aV);
+}
 
 CMP_CASE_N(gp_XYZ, "Coord(Standard_Integer) const", indices, 400)
 {
@@ -137,17 +161,62 @@ CMP_CASE(gp_XYZ, "IsEqual(gp_XYZ, Standard_Real) const", ties)
   out.put(aW.IsEqual(aV, aTol));
 }
 
-CMP_CASE(gp_XYZ, "Add(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV.Add(xyz(in)); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator+=(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV += xyz(in); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Added(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Added(xyz(in))); }
-CMP_CASE(gp_XYZ, "operator+(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV + xyz(in)); }
+CMP_CASE(gp_XYZ, "Add(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Add(xyz(in));
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator+=(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV += xyz(in);
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Added(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Added(xyz(in)));
+}
+CMP_CASE(gp_XYZ, "operator+(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV + xyz(in));
+}
 
-CMP_CASE(gp_XYZ, "Cross(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV.Cross(xyz(in)); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Cross(gp_XYZ)", self) { gp_XYZ aV = xyz(in); aV.Cross(aV); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator^=(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV ^= xyz(in); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Crossed(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Crossed(xyz(in))); }
-CMP_CASE(gp_XYZ, "operator^(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV ^ xyz(in)); }
-CMP_CASE(gp_XYZ, "CrossMagnitude(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); out.put(aV.CrossMagnitude(xyz(in))); }
+CMP_CASE(gp_XYZ, "Cross(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Cross(xyz(in));
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Cross(gp_XYZ)", self)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Cross(aV);
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator^=(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV ^= xyz(in);
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Crossed(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Crossed(xyz(in)));
+}
+CMP_CASE(gp_XYZ, "operator^(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV ^ xyz(in));
+}
+CMP_CASE(gp_XYZ, "CrossMagnitude(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  out.put(aV.CrossMagnitude(xyz(in)));
+}
 CMP_CASE(gp_XYZ, "CrossSquareMagnitude(gp_XYZ) const", random)
 {
   const gp_XYZ aV = xyz(in);
@@ -184,13 +253,39 @@ CMP_CASE(gp_XYZ, "CrossCrossed(gp_XYZ, gp_XYZ) const", random)
   emit(out, aV.CrossCrossed(aA, aB));
 }
 
-CMP_CASE(gp_XYZ, "Divide(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV.Divide(in.real()); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator/=(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV /= in.real(); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Divided(Standard_Real) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Divided(in.real())); }
-CMP_CASE(gp_XYZ, "operator/(Standard_Real) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV / in.real()); }
+CMP_CASE(gp_XYZ, "Divide(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Divide(in.real());
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator/=(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV /= in.real();
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Divided(Standard_Real) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Divided(in.real()));
+}
+CMP_CASE(gp_XYZ, "operator/(Standard_Real) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV / in.real());
+}
 
-CMP_CASE(gp_XYZ, "Dot(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); out.put(aV.Dot(xyz(in))); }
-CMP_CASE(gp_XYZ, "operator*(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); out.put(aV * xyz(in)); }
+CMP_CASE(gp_XYZ, "Dot(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  out.put(aV.Dot(xyz(in)));
+}
+CMP_CASE(gp_XYZ, "operator*(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  out.put(aV * xyz(in));
+}
 CMP_CASE(gp_XYZ, "DotCross(gp_XYZ, gp_XYZ) const", random)
 {
   const gp_XYZ aV = xyz(in);
@@ -198,19 +293,74 @@ CMP_CASE(gp_XYZ, "DotCross(gp_XYZ, gp_XYZ) const", random)
   out.put(aV.DotCross(aA, aB));
 }
 
-CMP_CASE(gp_XYZ, "Multiply(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV.Multiply(in.real()); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator*=(Standard_Real)", random) { gp_XYZ aV = xyz(in); aV *= in.real(); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Multiply(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV.Multiply(xyz(in)); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator*=(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV *= xyz(in); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Multiply(gp_Mat)", random) { gp_XYZ aV = xyz(in); aV.Multiply(mat(in)); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator*=(gp_Mat)", random) { gp_XYZ aV = xyz(in); aV *= mat(in); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Multiplied(Standard_Real) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Multiplied(in.real())); }
-CMP_CASE(gp_XYZ, "operator*(Standard_Real) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV * in.real()); }
-CMP_CASE(gp_XYZ, "Multiplied(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Multiplied(xyz(in))); }
-CMP_CASE(gp_XYZ, "Multiplied(gp_Mat) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Multiplied(mat(in))); }
-CMP_CASE(gp_XYZ, "operator*(gp_Mat) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV * mat(in)); }
+CMP_CASE(gp_XYZ, "Multiply(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Multiply(in.real());
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator*=(Standard_Real)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV *= in.real();
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Multiply(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Multiply(xyz(in));
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator*=(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV *= xyz(in);
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Multiply(gp_Mat)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Multiply(mat(in));
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator*=(gp_Mat)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV *= mat(in);
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Multiplied(Standard_Real) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Multiplied(in.real()));
+}
+CMP_CASE(gp_XYZ, "operator*(Standard_Real) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV * in.real());
+}
+CMP_CASE(gp_XYZ, "Multiplied(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Multiplied(xyz(in)));
+}
+CMP_CASE(gp_XYZ, "Multiplied(gp_Mat) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Multiplied(mat(in)));
+}
+CMP_CASE(gp_XYZ, "operator*(gp_Mat) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV * mat(in));
+}
 
-CMP_CASE(gp_XYZ, "Normalize()", random) { gp_XYZ aV = xyz(in); aV.Normalize(); emit(out, aV); }
+CMP_CASE(gp_XYZ, "Normalize()", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Normalize();
+  emit(out, aV);
+}
 CMP_CASE(gp_XYZ, "Normalize()", zero)
 {
   // Null, denormal and DBL_MIN-sized vectors straddle the Resolution() bound.
@@ -227,12 +377,35 @@ CMP_CASE(gp_XYZ, "Normalized() const", zero)
   emit(out, aV.Normalized());
 }
 
-CMP_CASE(gp_XYZ, "Reverse()", random) { gp_XYZ aV = xyz(in); aV.Reverse(); emit(out, aV); }
+CMP_CASE(gp_XYZ, "Reverse()", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Reverse();
+  emit(out, aV);
+}
 CMP_CASE(gp_XYZ, "Reversed() const", random) { emit(out, xyz(in).Reversed()); }
-CMP_CASE(gp_XYZ, "Subtract(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV.Subtract(xyz(in)); emit(out, aV); }
-CMP_CASE(gp_XYZ, "operator-=(gp_XYZ)", random) { gp_XYZ aV = xyz(in); aV -= xyz(in); emit(out, aV); }
-CMP_CASE(gp_XYZ, "Subtracted(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV.Subtracted(xyz(in))); }
-CMP_CASE(gp_XYZ, "operator-(gp_XYZ) const", random) { const gp_XYZ aV = xyz(in); emit(out, aV - xyz(in)); }
+CMP_CASE(gp_XYZ, "Subtract(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV.Subtract(xyz(in));
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "operator-=(gp_XYZ)", random)
+{
+  gp_XYZ aV = xyz(in);
+  aV -= xyz(in);
+  emit(out, aV);
+}
+CMP_CASE(gp_XYZ, "Subtracted(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV.Subtracted(xyz(in)));
+}
+CMP_CASE(gp_XYZ, "operator-(gp_XYZ) const", random)
+{
+  const gp_XYZ aV = xyz(in);
+  emit(out, aV - xyz(in));
+}
 
 CMP_CASE(gp_XYZ, "SetLinearForm(Standard_Real, gp_XYZ, Standard_Real, gp_XYZ, Standard_Real, gp_XYZ, gp_XYZ)", random)
 {
@@ -293,13 +466,30 @@ static void prefill(cmp::In& in, std::stringstream& theS)
 {
   switch (in.pick(7))
   {
-    case 0: break;
-    case 1: theS << "{"; break;
-    case 2: theS << "\"a\": 1, "; break;
-    case 3: theS << "\"a\": 1"; break;
-    case 4: theS << std::string("x\0y", 3); break;
-    case 5: { theS << "abc"; std::string aSink; theS >> aSink; break; }
-    default: theS << "{\"k\": [1, 2]"; break;
+  case 0:
+    break;
+  case 1:
+    theS << "{";
+    break;
+  case 2:
+    theS << "\"a\": 1, ";
+    break;
+  case 3:
+    theS << "\"a\": 1";
+    break;
+  case 4:
+    theS << std::string("x\0y", 3);
+    break;
+  case 5:
+  {
+    theS << "abc";
+    std::string aSink;
+    theS >> aSink;
+    break;
+  }
+  default:
+    theS << "{\"k\": [1, 2]";
+    break;
   }
 }
 
@@ -308,13 +498,26 @@ static void format(cmp::In& in, std::ostream& theS)
 {
   switch (in.pick(7))
   {
-    case 0: break;
-    case 1: theS << std::setprecision(17); break;
-    case 2: theS << std::setprecision(in.pick(25)); break;
-    case 3: theS << std::fixed << std::setprecision(in.pick(8)); break;
-    case 4: theS << std::scientific; break;
-    case 5: theS << std::showpos << std::hexfloat; break;
-    default: theS << std::setw(in.pick(30)) << std::setfill('*'); break;
+  case 0:
+    break;
+  case 1:
+    theS << std::setprecision(17);
+    break;
+  case 2:
+    theS << std::setprecision(in.pick(25));
+    break;
+  case 3:
+    theS << std::fixed << std::setprecision(in.pick(8));
+    break;
+  case 4:
+    theS << std::scientific;
+    break;
+  case 5:
+    theS << std::showpos << std::hexfloat;
+    break;
+  default:
+    theS << std::setw(in.pick(30)) << std::setfill('*');
+    break;
   }
 }
 
@@ -351,9 +554,14 @@ static std::string jsonText(cmp::In& in, const gp_XYZ& theV, const char* theName
   }
   switch (in.pick(4))
   {
-    case 0: aS << "\"x\": 0, "; break;
-    case 1: aS << "{"; break;
-    default: break;
+  case 0:
+    aS << "\"x\": 0, ";
+    break;
+  case 1:
+    aS << "{";
+    break;
+  default:
+    break;
   }
   theV.DumpJson(aS);
   if (in.pick(3) == 0)
@@ -363,21 +571,42 @@ static std::string jsonText(cmp::In& in, const gp_XYZ& theV, const char* theName
   std::string aText = aS.str();
   switch (in.pick(10))
   {
-    case 0: aText = aText.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aText.size()) + 1))); break;
-    case 1: aText[static_cast<size_t>(in.pick(static_cast<int>(aText.size())))] = "x] ,[\"0"[in.pick(7)]; break;
-    case 2: aText.insert(static_cast<size_t>(in.pick(static_cast<int>(aText.size()) + 1)), in.flag() ? ", " : " "); break;
-    case 3:
-    {
-      static const char* const kTexts[] = {"", "\"gp_XYZ\": [1, 2, 3]", "\"gp_XYZ\": [1, 2]", "\"gp_XYZ\": [1, 2, 3",
-                                           "\"gp_XYZ\": [, 2, 3]", "\"gp_XYZ\": [1,2,3]", "\"gp_XYZ\": [a, 2, 3]",
-                                           "\"gp_XYZ\": [1, b, 3]", "\"gp_XYZ\": [1, 2, c]", ", ", ", \"gp_XYZ\": [1, 2, 3]",
-                                           "\"gp_XYZ\": ", "\"gp_XYZ\": [", "\"gp_XYZ\": ]1, 2, 3]", "\"gp_Pnt\": [1, 2, 3]",
-                                           "\"gp_XYZ\": [0x1p-3, -inf, nan]", "\"gp_XYZ\": [ 1e400,  -0, 1e-400]",
-                                           "\"gp_XYZ\": [1, 2, 3]]", "\"gp_XYZ\":[1, 2, 3]", "\"gp_XYZ\": [1, 2, 3, 4]"};
-      aText = kTexts[in.pick(20)];
-      break;
-    }
-    default: break;
+  case 0:
+    aText = aText.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aText.size()) + 1)));
+    break;
+  case 1:
+    aText[static_cast<size_t>(in.pick(static_cast<int>(aText.size())))] = "x] ,[\"0"[in.pick(7)];
+    break;
+  case 2:
+    aText.insert(static_cast<size_t>(in.pick(static_cast<int>(aText.size()) + 1)), in.flag() ? ", " : " ");
+    break;
+  case 3:
+  {
+    static const char* const kTexts[] = {"",
+                                         "\"gp_XYZ\": [1, 2, 3]",
+                                         "\"gp_XYZ\": [1, 2]",
+                                         "\"gp_XYZ\": [1, 2, 3",
+                                         "\"gp_XYZ\": [, 2, 3]",
+                                         "\"gp_XYZ\": [1,2,3]",
+                                         "\"gp_XYZ\": [a, 2, 3]",
+                                         "\"gp_XYZ\": [1, b, 3]",
+                                         "\"gp_XYZ\": [1, 2, c]",
+                                         ", ",
+                                         ", \"gp_XYZ\": [1, 2, 3]",
+                                         "\"gp_XYZ\": ",
+                                         "\"gp_XYZ\": [",
+                                         "\"gp_XYZ\": ]1, 2, 3]",
+                                         "\"gp_Pnt\": [1, 2, 3]",
+                                         "\"gp_XYZ\": [0x1p-3, -inf, nan]",
+                                         "\"gp_XYZ\": [ 1e400,  -0, 1e-400]",
+                                         "\"gp_XYZ\": [1, 2, 3]]",
+                                         "\"gp_XYZ\":[1, 2, 3]",
+                                         "\"gp_XYZ\": [1, 2, 3, 4]"};
+    aText = kTexts[in.pick(20)];
+    break;
+  }
+  default:
+    break;
   }
   (void)theName;
   return aText;

@@ -17,8 +17,7 @@ void runQuarterTurnAboutX()
   const gp_Mat aMatrix = aRotation.GetMatrix();
   for (int aRow = 1; aRow <= 3; ++aRow)
   {
-    std::printf("row %d: (%.17g, %.17g, %.17g)\n", aRow, aMatrix(aRow, 1), aMatrix(aRow, 2),
-                aMatrix(aRow, 3));
+    std::printf("row %d: (%.17g, %.17g, %.17g)\n", aRow, aMatrix(aRow, 1), aMatrix(aRow, 2), aMatrix(aRow, 3));
   }
 
   Standard_Real aYaw = 0.0;

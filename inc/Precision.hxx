@@ -59,16 +59,10 @@ public:
   static Standard_Real PApproximation() { return Parametric(Approximation()); }
 
   //! True when |theR| reaches half of Infinite() (1e100); false for NaN.
-  static Standard_Boolean IsInfinite(const Standard_Real theR)
-  {
-    return Abs(theR) >= (0.5 * Precision::Infinite());
-  }
+  static Standard_Boolean IsInfinite(const Standard_Real theR) { return Abs(theR) >= (0.5 * Precision::Infinite()); }
 
   //! True when theR is at least half of Infinite(); false for NaN.
-  static Standard_Boolean IsPositiveInfinite(const Standard_Real theR)
-  {
-    return theR >= (0.5 * Precision::Infinite());
-  }
+  static Standard_Boolean IsPositiveInfinite(const Standard_Real theR) { return theR >= (0.5 * Precision::Infinite()); }
 
   //! True when theR is at most minus half of Infinite(); false for NaN.
   static Standard_Boolean IsNegativeInfinite(const Standard_Real theR)

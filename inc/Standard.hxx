@@ -18,15 +18,13 @@ public:
   //! Frees memory from Allocate; a null pointer is ignored.
   Standard_EXPORT static void Free(const Standard_Address thePtr);
   //! Frees and nulls the pointer.
-  template <typename T>
-  static inline void Free(T*& thePtr)
+  template <typename T> static inline void Free(T*& thePtr)
   {
     Free(static_cast<void*>(thePtr));
     thePtr = 0;
   }
   //! Resizes a block from Allocate, keeping its content.
-  Standard_EXPORT static Standard_Address Reallocate(const Standard_Address theStorage,
-                                                     const Standard_Size theNewSize);
+  Standard_EXPORT static Standard_Address Reallocate(const Standard_Address theStorage, const Standard_Size theNewSize);
 };
 
 TKMATHLITE_NS_END

@@ -5,12 +5,14 @@
 #include "Standard_DefineException.hxx"
 #include "Standard_DomainError.hxx"
 
-//! Throws Standard_ConstructionError when CONDITION holds, unless No_Exception or No_Standard_ConstructionError is defined.
+//! Throws Standard_ConstructionError when CONDITION holds, unless No_Exception or No_Standard_ConstructionError is
+//! defined.
 #if defined(No_Exception) || defined(No_Standard_ConstructionError)
-  #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)
+#define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)
 #else
-  #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) TKMathLite_ThrowFailure<Standard_ConstructionError>(MESSAGE);
+#define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)                                                        \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<Standard_ConstructionError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

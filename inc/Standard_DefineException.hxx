@@ -6,36 +6,33 @@
 
 //! Declares class theClass derived from theBase (Standard_Failure or a descendant), with its
 //! constructors, a Raise that throws it, and a Throw override so that Reraise keeps the class.
-#define DEFINE_STANDARD_EXCEPTION(theClass, theBase)                                  \
-  class theClass : public theBase                                                     \
-  {                                                                                   \
-    void Throw() const Standard_OVERRIDE { throw *this; }                             \
-                                                                                      \
-  public:                                                                             \
-    theClass() : theBase() {}                                                         \
-    theClass(Standard_CString theMessage) : theBase(theMessage) {}                    \
-    theClass(Standard_CString theMessage, Standard_CString theStackTrace)             \
-        : theBase(theMessage, theStackTrace)                                          \
-    {                                                                                 \
-    }                                                                                 \
-    static void Raise(const Standard_CString theMessage = "")                         \
-    {                                                                                 \
-      theClass anError;                                                               \
-      anError.Reraise(theMessage);                                                    \
-    }                                                                                 \
-    static void Raise(Standard_SStream& theMessage)                                   \
-    {                                                                                 \
-      theClass anError;                                                               \
-      anError.Reraise(theMessage);                                                    \
-    }                                                                                 \
+#define DEFINE_STANDARD_EXCEPTION(theClass, theBase)                                                                   \
+  class theClass : public theBase                                                                                      \
+  {                                                                                                                    \
+    void Throw() const Standard_OVERRIDE { throw *this; }                                                              \
+                                                                                                                       \
+  public:                                                                                                              \
+    theClass() : theBase() {}                                                                                          \
+    theClass(Standard_CString theMessage) : theBase(theMessage) {}                                                     \
+    theClass(Standard_CString theMessage, Standard_CString theStackTrace) : theBase(theMessage, theStackTrace) {}      \
+    static void Raise(const Standard_CString theMessage = "")                                                          \
+    {                                                                                                                  \
+      theClass anError;                                                                                                \
+      anError.Reraise(theMessage);                                                                                     \
+    }                                                                                                                  \
+    static void Raise(Standard_SStream& theMessage)                                                                    \
+    {                                                                                                                  \
+      theClass anError;                                                                                                \
+      anError.Reraise(theMessage);                                                                                     \
+    }                                                                                                                  \
   };
 
 #define IMPLEMENT_STANDARD_EXCEPTION(theClass)
 
 #if defined(__GNUC__)
-  #define TKMATHLITE_COLD_NOINLINE __attribute__((noinline, cold))
+#define TKMATHLITE_COLD_NOINLINE __attribute__((noinline, cold))
 #else
-  #define TKMATHLITE_COLD_NOINLINE
+#define TKMATHLITE_COLD_NOINLINE
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -7,10 +7,11 @@
 
 //! Throws Standard_DomainError when CONDITION holds, unless No_Exception or No_Standard_DomainError is defined.
 #if defined(No_Exception) || defined(No_Standard_DomainError)
-  #define Standard_DomainError_Raise_if(CONDITION, MESSAGE)
+#define Standard_DomainError_Raise_if(CONDITION, MESSAGE)
 #else
-  #define Standard_DomainError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) TKMathLite_ThrowFailure<Standard_DomainError>(MESSAGE);
+#define Standard_DomainError_Raise_if(CONDITION, MESSAGE)                                                              \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<Standard_DomainError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -11,76 +11,63 @@ TKMATHLITE_NS_BEGIN
 //! pull in <type_traits> (it costs more to parse than all the gp headers together).
 namespace TKMathLite_Traits
 {
-template <bool theCondition, typename TheType = void>
-struct EnableIf
+template <bool theCondition, typename TheType = void> struct EnableIf
 {
 };
-template <typename TheType>
-struct EnableIf<true, TheType>
+template <typename TheType> struct EnableIf<true, TheType>
 {
   typedef TheType type;
 };
 
-template <typename TheFirst, typename TheSecond>
-struct IsSame
+template <typename TheFirst, typename TheSecond> struct IsSame
 {
   static const bool value = false;
 };
-template <typename TheType>
-struct IsSame<TheType, TheType>
+template <typename TheType> struct IsSame<TheType, TheType>
 {
   static const bool value = true;
 };
 
-template <typename TheType>
-struct RemoveCv
+template <typename TheType> struct RemoveCv
 {
   typedef TheType type;
 };
-template <typename TheType>
-struct RemoveCv<const TheType>
+template <typename TheType> struct RemoveCv<const TheType>
 {
   typedef TheType type;
 };
-template <typename TheType>
-struct RemoveCv<volatile TheType>
+template <typename TheType> struct RemoveCv<volatile TheType>
 {
   typedef TheType type;
 };
-template <typename TheType>
-struct RemoveCv<const volatile TheType>
+template <typename TheType> struct RemoveCv<const volatile TheType>
 {
   typedef TheType type;
 };
 
-template <typename TheType>
-struct RemoveReference
+template <typename TheType> struct RemoveReference
 {
   typedef TheType type;
 };
-template <typename TheType>
-struct RemoveReference<TheType&>
+template <typename TheType> struct RemoveReference<TheType&>
 {
   typedef TheType type;
 };
-template <typename TheType>
-struct RemoveReference<TheType&&>
+template <typename TheType> struct RemoveReference<TheType&&>
 {
   typedef TheType type;
 };
 
 //! True for the types std::is_integral accepts, bool excluded (as OCCT's is_integer excludes it),
 //! with or without const and volatile.
-template <typename TheType>
-struct IsIntegerNoCv
+template <typename TheType> struct IsIntegerNoCv
 {
   static const bool value = false;
 };
-#define TKMATHLITE_INTEGER_TYPE(theType)    \
-  template <>                               \
-  struct IsIntegerNoCv<theType>             \
-  {                                         \
-    static const bool value = true;         \
+#define TKMATHLITE_INTEGER_TYPE(theType)                                                                               \
+  template <> struct IsIntegerNoCv<theType>                                                                            \
+  {                                                                                                                    \
+    static const bool value = true;                                                                                    \
   };
 TKMATHLITE_INTEGER_TYPE(char)
 TKMATHLITE_INTEGER_TYPE(signed char)
@@ -106,8 +93,7 @@ TKMATHLITE_INTEGER_TYPE(unsigned __int128)
 #endif
 #undef TKMATHLITE_INTEGER_TYPE
 
-template <typename TheType>
-struct IsInteger
+template <typename TheType> struct IsInteger
 {
   static const bool value = IsIntegerNoCv<typename RemoveCv<TheType>::type>::value;
 };
@@ -146,9 +132,11 @@ inline Standard_Integer IntegerSize() { return BITS(Standard_Integer); }
 //! the type of theValue (it plays no part in deducing the template argument).
 template <typename TheInteger>
 typename TKMathLite_Traits::EnableIf<TKMathLite_Traits::IsInteger<TheInteger>::value, Standard_Integer>::type
-IntegerHashCode(const TheInteger theValue,
-                const typename TKMathLite_Traits::RemoveCv<typename TKMathLite_Traits::RemoveReference<TheInteger>::type>::type theMask,
-                const Standard_Integer theUpperBound)
+IntegerHashCode(
+    const TheInteger theValue,
+    const typename TKMathLite_Traits::RemoveCv<typename TKMathLite_Traits::RemoveReference<TheInteger>::type>::type
+        theMask,
+    const Standard_Integer theUpperBound)
 {
   return static_cast<Standard_Integer>((theValue & theMask) % theUpperBound + 1);
 }
@@ -160,10 +148,7 @@ inline Standard_Integer HashCode(const Standard_Integer theValue, const Standard
 }
 
 //! Exact equality.
-inline Standard_Boolean IsEqual(const Standard_Integer theA, const Standard_Integer theB)
-{
-  return theA == theB;
-}
+inline Standard_Boolean IsEqual(const Standard_Integer theA, const Standard_Integer theB) { return theA == theB; }
 
 //! Hash of the bits of theValue read as an int (so as the int overload does it).
 inline Standard_Integer HashCode(const unsigned int theValue, const Standard_Integer theUpperBound)
@@ -180,19 +165,16 @@ inline Standard_Integer HashCode(const long long int theValue, const Standard_In
 //! Hash of a UTF-32 code unit with bit 31 dropped; only for Standard_Utf32Char itself, which is a type
 //! of its own (char32_t), so that no other argument type is captured by this template.
 template <typename TheUtf32Char>
-typename TKMathLite_Traits::EnableIf<!TKMathLite_Traits::IsSame<Standard_Utf32Char, unsigned int>::value
-                                      && TKMathLite_Traits::IsSame<TheUtf32Char, Standard_Utf32Char>::value,
-                                    Standard_Integer>::type
+typename TKMathLite_Traits::EnableIf<!TKMathLite_Traits::IsSame<Standard_Utf32Char, unsigned int>::value &&
+                                         TKMathLite_Traits::IsSame<TheUtf32Char, Standard_Utf32Char>::value,
+                                     Standard_Integer>::type
 HashCode(const TheUtf32Char theValue, const Standard_Integer theUpperBound)
 {
   return IntegerHashCode(theValue, IntegerLast(), theUpperBound);
 }
 
 //! Exact equality of two UTF-32 code units.
-inline Standard_Boolean IsEqual(const Standard_Utf32Char theA, const Standard_Utf32Char theB)
-{
-  return theA == theB;
-}
+inline Standard_Boolean IsEqual(const Standard_Utf32Char theA, const Standard_Utf32Char theB) { return theA == theB; }
 
 TKMATHLITE_NS_END
 

@@ -7,10 +7,11 @@
 
 //! Throws Standard_NullValue when CONDITION holds, unless No_Exception or No_Standard_NullValue is defined.
 #if defined(No_Exception) || defined(No_Standard_NullValue)
-  #define Standard_NullValue_Raise_if(CONDITION, MESSAGE)
+#define Standard_NullValue_Raise_if(CONDITION, MESSAGE)
 #else
-  #define Standard_NullValue_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) TKMathLite_ThrowFailure<Standard_NullValue>(MESSAGE);
+#define Standard_NullValue_Raise_if(CONDITION, MESSAGE)                                                                \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<Standard_NullValue>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -7,10 +7,11 @@
 
 //! Throws Standard_NumericError when CONDITION holds, unless No_Exception or No_Standard_NumericError is defined.
 #if defined(No_Exception) || defined(No_Standard_NumericError)
-  #define Standard_NumericError_Raise_if(CONDITION, MESSAGE)
+#define Standard_NumericError_Raise_if(CONDITION, MESSAGE)
 #else
-  #define Standard_NumericError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) TKMathLite_ThrowFailure<Standard_NumericError>(MESSAGE);
+#define Standard_NumericError_Raise_if(CONDITION, MESSAGE)                                                             \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<Standard_NumericError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -6,14 +6,15 @@
 #include "Standard_RangeError.hxx"
 
 //! Throws Standard_OutOfRange when CONDITION holds, whatever the No_Exception family says.
-#define Standard_OutOfRange_Always_Raise_if(CONDITION, MESSAGE) \
-  if (CONDITION) TKMathLite_ThrowFailure<Standard_OutOfRange>(MESSAGE);
+#define Standard_OutOfRange_Always_Raise_if(CONDITION, MESSAGE)                                                        \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<Standard_OutOfRange>(MESSAGE);
 
 //! Throws Standard_OutOfRange when CONDITION holds, unless No_Exception or No_Standard_OutOfRange is defined.
 #if defined(No_Exception) || defined(No_Standard_OutOfRange)
-  #define Standard_OutOfRange_Raise_if(CONDITION, MESSAGE)
+#define Standard_OutOfRange_Raise_if(CONDITION, MESSAGE)
 #else
-  #define Standard_OutOfRange_Raise_if(CONDITION, MESSAGE) Standard_OutOfRange_Always_Raise_if(CONDITION, MESSAGE)
+#define Standard_OutOfRange_Raise_if(CONDITION, MESSAGE) Standard_OutOfRange_Always_Raise_if(CONDITION, MESSAGE)
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -7,10 +7,11 @@
 
 //! Throws Standard_RangeError when CONDITION holds, unless No_Exception or No_Standard_RangeError is defined.
 #if defined(No_Exception) || defined(No_Standard_RangeError)
-  #define Standard_RangeError_Raise_if(CONDITION, MESSAGE)
+#define Standard_RangeError_Raise_if(CONDITION, MESSAGE)
 #else
-  #define Standard_RangeError_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) TKMathLite_ThrowFailure<Standard_RangeError>(MESSAGE);
+#define Standard_RangeError_Raise_if(CONDITION, MESSAGE)                                                               \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<Standard_RangeError>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -84,24 +84,15 @@ inline Standard_Real IntegerPart(const Standard_Real theValue)
 }
 inline Standard_Real Log10(const Standard_Real theValue) { return __builtin_log10(theValue); }
 //! The larger value: the first on a tie, the second when they are unordered (a NaN on either side).
-inline Standard_Real Max(const Standard_Real theA, const Standard_Real theB)
-{
-  return theA >= theB ? theA : theB;
-}
+inline Standard_Real Max(const Standard_Real theA, const Standard_Real theB) { return theA >= theB ? theA : theB; }
 //! The smaller value: the first on a tie, the second when they are unordered (a NaN on either side).
-inline Standard_Real Min(const Standard_Real theA, const Standard_Real theB)
-{
-  return theA <= theB ? theA : theB;
-}
+inline Standard_Real Min(const Standard_Real theA, const Standard_Real theB) { return theA <= theB ? theA : theB; }
 inline Standard_Real Pow(const Standard_Real theValue, const Standard_Real theP)
 {
   return __builtin_pow(theValue, theP);
 }
 //! The fractional part, as a non-negative value.
-inline Standard_Real RealPart(const Standard_Real theValue)
-{
-  return __builtin_fabs(IntegerPart(theValue) - theValue);
-}
+inline Standard_Real RealPart(const Standard_Real theValue) { return __builtin_fabs(IntegerPart(theValue) - theValue); }
 //! Conversion to int, truncated towards zero and saturated at INT_MIN and INT_MAX; NaN gives INT_MIN.
 inline Standard_Integer RealToInt(const Standard_Real theValue)
 {
@@ -111,22 +102,15 @@ inline Standard_Integer RealToInt(const Standard_Real theValue)
   {
     return INT_MIN;
   }
-  return theValue < INT_MIN ? INT_MIN
-       : theValue > INT_MAX ? INT_MAX
-                            : static_cast<Standard_Integer>(theValue);
+  return theValue < INT_MIN ? INT_MIN : theValue > INT_MAX ? INT_MAX : static_cast<Standard_Integer>(theValue);
 }
 //! Conversion to float, saturated at -FLT_MAX and FLT_MAX.
 inline Standard_ShortReal RealToShortReal(const Standard_Real theValue)
 {
-  return theValue < -FLT_MAX ? -FLT_MAX
-       : theValue > FLT_MAX  ? FLT_MAX
-                             : static_cast<Standard_ShortReal>(theValue);
+  return theValue < -FLT_MAX ? -FLT_MAX : theValue > FLT_MAX ? FLT_MAX : static_cast<Standard_ShortReal>(theValue);
 }
 //! Rounds half away from zero.
-inline Standard_Real Round(const Standard_Real theValue)
-{
-  return IntegerPart(theValue + (theValue > 0 ? 0.5 : -0.5));
-}
+inline Standard_Real Round(const Standard_Real theValue) { return IntegerPart(theValue + (theValue > 0 ? 0.5 : -0.5)); }
 inline Standard_Real Sin(const Standard_Real theValue) { return __builtin_sin(theValue); }
 inline Standard_Real ASinh(const Standard_Real theValue) { return __builtin_asinh(theValue); }
 inline Standard_Real Square(const Standard_Real theValue) { return theValue * theValue; }

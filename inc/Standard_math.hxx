@@ -3,7 +3,7 @@
 #define TKMathLite_Standard_math_hxx
 #include "Standard_Macro.hxx"
 #ifndef _USE_MATH_DEFINES
-  #define _USE_MATH_DEFINES
+#define _USE_MATH_DEFINES
 #endif
 #include <math.h>
 #endif

@@ -4,9 +4,9 @@
 #include <limits.h>
 #include <float.h>
 #ifndef BITSPERBYTE
-  #define BITSPERBYTE CHAR_BIT
+#define BITSPERBYTE CHAR_BIT
 #endif
 #ifndef BITS
-  #define BITS(type) (BITSPERBYTE * sizeof(type))
+#define BITS(type) (BITSPERBYTE * sizeof(type))
 #endif
 #endif

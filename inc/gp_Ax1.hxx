@@ -20,18 +20,10 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The axis through (0, 0, 0) along (0, 0, 1).
-  TKMATHLITE_CHECKED_INLINE gp_Ax1()
-      : loc(0., 0., 0.),
-        vdir(0., 0., 1.)
-  {
-  }
+  TKMATHLITE_CHECKED_INLINE gp_Ax1() : loc(0., 0., 0.), vdir(0., 0., 1.) {}
 
   //! The axis through theP along theV.
-  gp_Ax1(const gp_Pnt& theP, const gp_Dir& theV)
-      : loc(theP),
-        vdir(theV)
-  {
-  }
+  gp_Ax1(const gp_Pnt& theP, const gp_Dir& theV) : loc(theP), vdir(theV) {}
 
   //! Replaces the direction; the location is kept.
   void SetDirection(const gp_Dir& theV) { vdir = theV; }
@@ -47,8 +39,7 @@ public:
 
   //! True when the directions are within theAngularTolerance of each other and each location lies
   //! within theLinearTolerance of the other line. False when any input is NaN.
-  Standard_EXPORT Standard_Boolean IsCoaxial(const gp_Ax1& Other,
-                                             const Standard_Real AngularTolerance,
+  Standard_EXPORT Standard_Boolean IsCoaxial(const gp_Ax1& Other, const Standard_Real AngularTolerance,
                                              const Standard_Real LinearTolerance) const;
 
   //! True when the directions are perpendicular within theAngularTolerance (locations ignored).
@@ -175,8 +166,7 @@ public:
 
   //! Reads the fields written by DumpJson starting at theStreamPos; false when they are not there.
   //! Throws Standard_ConstructionError for a null direction.
-  Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream,
-                                                Standard_Integer&       theStreamPos);
+  Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos);
 
 private:
   gp_Pnt loc;

@@ -21,17 +21,11 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The frame at (0, 0, 0) with N = (0, 0, 1), X = (1, 0, 0), Y = (0, 1, 0).
-  TKMATHLITE_CHECKED_INLINE gp_Ax2()
-      : vydir(0., 1., 0.)
-  {
-  }
+  TKMATHLITE_CHECKED_INLINE gp_Ax2() : vydir(0., 1., 0.) {}
 
   //! Origin P, main direction N; X is Vx with its N component removed, renormalized.
   //! Vx along N leaves no such component: Standard_ConstructionError.
-  TKMATHLITE_CHECKED_INLINE gp_Ax2(const gp_Pnt& P, const gp_Dir& N, const gp_Dir& Vx)
-      : axis(P, N),
-        vydir(N),
-        vxdir(N)
+  TKMATHLITE_CHECKED_INLINE gp_Ax2(const gp_Pnt& P, const gp_Dir& N, const gp_Dir& Vx) : axis(P, N), vydir(N), vxdir(N)
   {
     vxdir.CrossCross(Vx, N);
     vydir.Cross(vxdir);
@@ -85,14 +79,12 @@ public:
 
   //! True when Other's location is within LinearTolerance of this XY plane and the main
   //! directions are parallel within AngularTolerance.
-  Standard_Boolean IsCoplanar(const gp_Ax2&       Other,
-                              const Standard_Real LinearTolerance,
+  Standard_Boolean IsCoplanar(const gp_Ax2& Other, const Standard_Real LinearTolerance,
                               const Standard_Real AngularTolerance) const;
 
   //! True when A1's location is within LinearTolerance of this XY plane and A1 is normal to N
   //! within AngularTolerance.
-  Standard_Boolean IsCoplanar(const gp_Ax1&       A1,
-                              const Standard_Real LinearTolerance,
+  Standard_Boolean IsCoplanar(const gp_Ax1& A1, const Standard_Real LinearTolerance,
                               const Standard_Real AngularTolerance) const;
 
   //! Point reflection through P: X and Y are flipped, N is kept (the frame stays right-handed).
@@ -199,8 +191,7 @@ public:
 
   //! Reads the fields written by DumpJson starting at theStreamPos; false when they are missing or
   //! the main direction is unusable. Throws Standard_ConstructionError for a null direction.
-  Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream,
-                                                Standard_Integer&       theStreamPos);
+  Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos);
 
 private:
   gp_Ax1 axis;
@@ -210,12 +201,12 @@ private:
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetAxis(const gp_Ax1& theA1)
 {
-  const Standard_Real    aCos        = theA1.Direction() * vxdir;
+  const Standard_Real aCos = theA1.Direction() * vxdir;
   const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
   if (!isAlongOldX)
   {
     // General case: re-project the old X onto the new XY plane.
-    axis  = theA1;
+    axis = theA1;
     vxdir = axis.Direction().CrossCrossed(vxdir, axis.Direction());
     vydir = axis.Direction().Crossed(vxdir);
     return;
@@ -236,7 +227,7 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetAxis(const gp_Ax1& theA1)
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetDirection(const gp_Dir& theV)
 {
-  const Standard_Real    aCos        = theV * vxdir;
+  const Standard_Real aCos = theV * vxdir;
   const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
   if (!isAlongOldX)
   {
@@ -260,16 +251,14 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetDirection(const gp_Dir& theV)
   axis.SetDirection(theV);
 }
 
-inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax2&       theOther,
-                                           const Standard_Real theLinearTolerance,
+inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax2& theOther, const Standard_Real theLinearTolerance,
                                            const Standard_Real theAngularTolerance) const
 {
-  const gp_Dir& aN     = axis.Direction();
-  const gp_Pnt& aOwn   = axis.Location();
+  const gp_Dir& aN = axis.Direction();
+  const gp_Pnt& aOwn = axis.Location();
   const gp_Pnt& aOther = theOther.axis.Location();
-  Standard_Real aDist  = (aN.X() * (aOther.X() - aOwn.X())
-                         + aN.Y() * (aOther.Y() - aOwn.Y())
-                         + aN.Z() * (aOther.Z() - aOwn.Z()));
+  Standard_Real aDist =
+      (aN.X() * (aOther.X() - aOwn.X()) + aN.Y() * (aOther.Y() - aOwn.Y()) + aN.Z() * (aOther.Z() - aOwn.Z()));
   if (aDist < 0)
   {
     aDist = -aDist;
@@ -277,16 +266,14 @@ inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax2&       theOther,
   return aDist <= theLinearTolerance && axis.IsParallel(theOther.axis, theAngularTolerance);
 }
 
-inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax1&       theA,
-                                           const Standard_Real theLinearTolerance,
+inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax1& theA, const Standard_Real theLinearTolerance,
                                            const Standard_Real theAngularTolerance) const
 {
-  const gp_Dir& aN     = axis.Direction();
-  const gp_Pnt& aOwn   = axis.Location();
+  const gp_Dir& aN = axis.Direction();
+  const gp_Pnt& aOwn = axis.Location();
   const gp_Pnt& aOther = theA.Location();
-  Standard_Real aDist  = (aN.X() * (aOther.X() - aOwn.X())
-                         + aN.Y() * (aOther.Y() - aOwn.Y())
-                         + aN.Z() * (aOther.Z() - aOwn.Z()));
+  Standard_Real aDist =
+      (aN.X() * (aOther.X() - aOwn.X()) + aN.Y() * (aOther.Y() - aOwn.Y()) + aN.Z() * (aOther.Z() - aOwn.Z()));
   if (aDist < 0)
   {
     aDist = -aDist;

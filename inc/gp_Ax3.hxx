@@ -20,10 +20,7 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The direct frame at (0, 0, 0) with N = (0, 0, 1), X = (1, 0, 0), Y = (0, 1, 0).
-  TKMATHLITE_CHECKED_INLINE gp_Ax3()
-      : vydir(0., 1., 0.)
-  {
-  }
+  TKMATHLITE_CHECKED_INLINE gp_Ax3() : vydir(0., 1., 0.) {}
 
   //! The same frame as theA (always direct).
   gp_Ax3(const gp_Ax2& theA);
@@ -31,9 +28,7 @@ public:
   //! Direct frame with origin theP and main direction theN; X is theVx stripped of its theN
   //! component, renormalized. theVx along theN: Standard_ConstructionError.
   TKMATHLITE_CHECKED_INLINE gp_Ax3(const gp_Pnt& theP, const gp_Dir& theN, const gp_Dir& theVx)
-      : axis(theP, theN),
-        vydir(theN),
-        vxdir(theN)
+      : axis(theP, theN), vydir(theN), vxdir(theN)
   {
     vxdir.CrossCross(theVx, theN);
     vydir.Cross(vxdir);
@@ -89,18 +84,19 @@ public:
   const gp_Dir& YDirection() const { return vydir; }
 
   //! True when the frame is right-handed: (X x Y) . N > 0.
-  TKMATHLITE_CHECKED_INLINE Standard_Boolean Direct() const { return (vxdir.Crossed(vydir).Dot(axis.Direction()) > 0.); }
+  TKMATHLITE_CHECKED_INLINE Standard_Boolean Direct() const
+  {
+    return (vxdir.Crossed(vydir).Dot(axis.Direction()) > 0.);
+  }
 
   //! True when each location lies within theLinearTolerance of the other XY plane and the main
   //! directions are parallel within theAngularTolerance.
-  Standard_Boolean IsCoplanar(const gp_Ax3&       theOther,
-                              const Standard_Real theLinearTolerance,
+  Standard_Boolean IsCoplanar(const gp_Ax3& theOther, const Standard_Real theLinearTolerance,
                               const Standard_Real theAngularTolerance) const;
 
   //! True when theA1 lies in this XY plane within theLinearTolerance and is normal to N within
   //! theAngularTolerance.
-  Standard_Boolean IsCoplanar(const gp_Ax1&       theA1,
-                              const Standard_Real theLinearTolerance,
+  Standard_Boolean IsCoplanar(const gp_Ax1& theA1, const Standard_Real theLinearTolerance,
                               const Standard_Real theAngularTolerance) const;
 
   //! Point reflection through theP: every direction is flipped (the handedness changes).
@@ -197,8 +193,7 @@ public:
 
   //! Reads the fields written by DumpJson starting at theStreamPos; false when they are missing or
   //! the main direction is unusable. Throws Standard_ConstructionError for a null direction.
-  Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream,
-                                                Standard_Integer&       theStreamPos);
+  Standard_EXPORT Standard_Boolean InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos);
 
 private:
   gp_Ax1 axis;
@@ -206,12 +201,7 @@ private:
   gp_Dir vxdir;
 };
 
-inline gp_Ax3::gp_Ax3(const gp_Ax2& theA)
-    : axis(theA.Axis()),
-      vydir(theA.YDirection()),
-      vxdir(theA.XDirection())
-{
-}
+inline gp_Ax3::gp_Ax3(const gp_Ax2& theA) : axis(theA.Axis()), vydir(theA.YDirection()), vxdir(theA.XDirection()) {}
 
 TKMATHLITE_CHECKED_INLINE gp_Ax2 gp_Ax3::Ax2() const
 {
@@ -231,7 +221,7 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetAxis(const gp_Ax1& theA1)
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetDirection(const gp_Dir& theV)
 {
-  const Standard_Real    aCos        = theV.Dot(vxdir);
+  const Standard_Real aCos = theV.Dot(vxdir);
   const Standard_Boolean isAlongOldX = 1. - Abs(aCos) <= Precision::Angular();
   if (!isAlongOldX)
   {
@@ -258,7 +248,7 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetDirection(const gp_Dir& theV)
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetXDirection(const gp_Dir& theVx)
 {
-  const Standard_Real    aCos     = theVx.Dot(axis.Direction());
+  const Standard_Real aCos = theVx.Dot(axis.Direction());
   const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
   if (!isAlongN)
   {
@@ -279,7 +269,7 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetXDirection(const gp_Dir& theVx)
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetYDirection(const gp_Dir& theVy)
 {
-  const Standard_Real    aCos     = theVy.Dot(axis.Direction());
+  const Standard_Real aCos = theVy.Dot(axis.Direction());
   const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
   if (isAlongN)
   {
@@ -302,11 +292,10 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetYDirection(const gp_Dir& theVy)
   }
 }
 
-inline Standard_Boolean gp_Ax3::IsCoplanar(const gp_Ax3&       theOther,
-                                           const Standard_Real theLinearTolerance,
+inline Standard_Boolean gp_Ax3::IsCoplanar(const gp_Ax3& theOther, const Standard_Real theLinearTolerance,
                                            const Standard_Real theAngularTolerance) const
 {
-  gp_Vec        aBetween(axis.Location(), theOther.axis.Location());
+  gp_Vec aBetween(axis.Location(), theOther.axis.Location());
   Standard_Real aDistOwn = gp_Vec(axis.Direction()).Dot(aBetween);
   if (aDistOwn < 0)
   {
@@ -317,15 +306,14 @@ inline Standard_Boolean gp_Ax3::IsCoplanar(const gp_Ax3&       theOther,
   {
     aDistOther = -aDistOther;
   }
-  return (aDistOwn <= theLinearTolerance && aDistOther <= theLinearTolerance
-          && axis.IsParallel(theOther.axis, theAngularTolerance));
+  return (aDistOwn <= theLinearTolerance && aDistOther <= theLinearTolerance &&
+          axis.IsParallel(theOther.axis, theAngularTolerance));
 }
 
-inline Standard_Boolean gp_Ax3::IsCoplanar(const gp_Ax1&       theA1,
-                                           const Standard_Real theLinearTolerance,
+inline Standard_Boolean gp_Ax3::IsCoplanar(const gp_Ax1& theA1, const Standard_Real theLinearTolerance,
                                            const Standard_Real theAngularTolerance) const
 {
-  gp_Vec        aBetween(axis.Location(), theA1.Location());
+  gp_Vec aBetween(axis.Location(), theA1.Location());
   Standard_Real aDistPlane = gp_Vec(axis.Direction()).Dot(aBetween);
   if (aDistPlane < 0)
   {
@@ -336,8 +324,8 @@ inline Standard_Boolean gp_Ax3::IsCoplanar(const gp_Ax1&       theA1,
   {
     aDistLine = -aDistLine;
   }
-  return (aDistPlane <= theLinearTolerance && aDistLine <= theLinearTolerance
-          && axis.IsNormal(theA1, theAngularTolerance));
+  return (aDistPlane <= theLinearTolerance && aDistLine <= theLinearTolerance &&
+          axis.IsNormal(theA1, theAngularTolerance));
 }
 
 TKMATHLITE_NS_END

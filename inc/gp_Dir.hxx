@@ -22,10 +22,7 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The direction (1, 0, 0).
-  gp_Dir()
-  : myXYZ(1.0, 0.0, 0.0)
-  {
-  }
+  gp_Dir() : myXYZ(1.0, 0.0, 0.0) {}
 
   //! theV divided by its magnitude; throws Standard_ConstructionError if that is <= Resolution.
   gp_Dir(const gp_Vec& theV);
@@ -110,7 +107,10 @@ public:
 
   //! The unit this ^ theRight; throws Standard_ConstructionError for parallel directions.
   Standard_NODISCARD gp_Dir Crossed(const gp_Dir& theRight) const;
-  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Dir operator^(const gp_Dir& theRight) const { return Crossed(theRight); }
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Dir operator^(const gp_Dir& theRight) const
+  {
+    return Crossed(theRight);
+  }
 
   //! Replaces this by the unit this ^ (theV1 ^ theV2); throws Standard_ConstructionError for a null result.
   void CrossCross(const gp_Dir& theV1, const gp_Dir& theV2);
@@ -224,7 +224,8 @@ TKMATHLITE_CHECKED_INLINE gp_Dir::gp_Dir(const gp_XYZ& theCoord)
   myXYZ.SetZ(aZ / aLength);
 }
 
-TKMATHLITE_CHECKED_INLINE gp_Dir::gp_Dir(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
+TKMATHLITE_CHECKED_INLINE gp_Dir::gp_Dir(const Standard_Real theXv, const Standard_Real theYv,
+                                         const Standard_Real theZv)
 {
   const Standard_Real aLength = __builtin_sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir() - null vector");
@@ -259,7 +260,8 @@ TKMATHLITE_CHECKED_INLINE void gp_Dir::SetCoord(const Standard_Integer theIndex,
   myXYZ.SetZ(aZ / aLength);
 }
 
-TKMATHLITE_CHECKED_INLINE void gp_Dir::SetCoord(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
+TKMATHLITE_CHECKED_INLINE void gp_Dir::SetCoord(const Standard_Real theXv, const Standard_Real theYv,
+                                                const Standard_Real theZv)
 {
   const Standard_Real aLength = __builtin_sqrt(theXv * theXv + theYv * theYv + theZv * theZv);
   Standard_ConstructionError_Raise_if(aLength <= gp::Resolution(), "gp_Dir::SetCoord() - null vector");

@@ -31,9 +31,9 @@ public:
   }
 
   //! The matrix with the nine entries given row by row (theAij is row i, column j).
-  gp_Mat(const Standard_Real theA11, const Standard_Real theA12, const Standard_Real theA13,
-         const Standard_Real theA21, const Standard_Real theA22, const Standard_Real theA23,
-         const Standard_Real theA31, const Standard_Real theA32, const Standard_Real theA33);
+  gp_Mat(const Standard_Real theA11, const Standard_Real theA12, const Standard_Real theA13, const Standard_Real theA21,
+         const Standard_Real theA22, const Standard_Real theA23, const Standard_Real theA31, const Standard_Real theA32,
+         const Standard_Real theA33);
 
   //! The matrix whose columns 1, 2, 3 are theCol1, theCol2, theCol3.
   Standard_EXPORT gp_Mat(const gp_XYZ& theCol1, const gp_XYZ& theCol2, const gp_XYZ& theCol3);
@@ -87,7 +87,8 @@ public:
 
   //! Sets entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
   //! With No_Exception, a row or column outside 1..3 means row or column 3.
-  TKMATHLITE_CHECKED_INLINE void SetValue(const Standard_Integer theRow, const Standard_Integer theCol, const Standard_Real theValue)
+  TKMATHLITE_CHECKED_INLINE void SetValue(const Standard_Integer theRow, const Standard_Integer theCol,
+                                          const Standard_Real theValue)
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::SetValue: index outside 1..3");
@@ -114,7 +115,8 @@ public:
 
   //! Entry (theRow, theCol); throws Standard_OutOfRange for an index outside 1..3.
   //! With No_Exception, a row or column outside 1..3 means row or column 3.
-  TKMATHLITE_CHECKED_INLINE const Standard_Real& Value(const Standard_Integer theRow, const Standard_Integer theCol) const
+  TKMATHLITE_CHECKED_INLINE const Standard_Real& Value(const Standard_Integer theRow,
+                                                       const Standard_Integer theCol) const
   {
     Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 3,
                                  "gp_Mat::Value: index outside 1..3");
@@ -122,7 +124,8 @@ public:
   }
 
   //! Same as Value.
-  TKMATHLITE_CHECKED_INLINE const Standard_Real& operator()(const Standard_Integer theRow, const Standard_Integer theCol) const
+  TKMATHLITE_CHECKED_INLINE const Standard_Real& operator()(const Standard_Integer theRow,
+                                                            const Standard_Integer theCol) const
   {
     return Value(theRow, theCol);
   }
@@ -172,7 +175,10 @@ public:
   //! A copy with every entry multiplied by 1 / theScalar; throws as Divide.
   Standard_NODISCARD gp_Mat Divided(const Standard_Real theScalar) const;
 
-  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Mat operator/(const Standard_Real theScalar) const { return Divided(theScalar); }
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_Mat operator/(const Standard_Real theScalar) const
+  {
+    return Divided(theScalar);
+  }
 
   //! Replaces this by its inverse (adjugate over determinant); never throws: a singular
   //! matrix gives inf and NaN entries.
@@ -265,7 +271,7 @@ private:
 inline gp_Mat::gp_Mat(const Standard_Real theA11, const Standard_Real theA12, const Standard_Real theA13,
                       const Standard_Real theA21, const Standard_Real theA22, const Standard_Real theA23,
                       const Standard_Real theA31, const Standard_Real theA32, const Standard_Real theA33)
-: myMat{{theA11, theA12, theA13}, {theA21, theA22, theA23}, {theA31, theA32, theA33}}
+    : myMat{{theA11, theA12, theA13}, {theA21, theA22, theA23}, {theA31, theA32, theA33}}
 {
 }
 
@@ -338,9 +344,8 @@ inline void gp_Mat::Multiply(const gp_Mat& theOther)
   {
     for (int aCol = 0; aCol < 3; ++aCol)
     {
-      aProd[aRow][aCol] = myMat[aRow][0] * theOther.myMat[0][aCol]
-                        + myMat[aRow][1] * theOther.myMat[1][aCol]
-                        + myMat[aRow][2] * theOther.myMat[2][aCol];
+      aProd[aRow][aCol] = myMat[aRow][0] * theOther.myMat[0][aCol] + myMat[aRow][1] * theOther.myMat[1][aCol] +
+                          myMat[aRow][2] * theOther.myMat[2][aCol];
     }
   }
   for (int aRow = 0; aRow < 3; ++aRow)
@@ -359,9 +364,8 @@ inline void gp_Mat::PreMultiply(const gp_Mat& theOther)
   {
     for (int aCol = 0; aCol < 3; ++aCol)
     {
-      aProd[aRow][aCol] = theOther.myMat[aRow][0] * myMat[0][aCol]
-                        + theOther.myMat[aRow][1] * myMat[1][aCol]
-                        + theOther.myMat[aRow][2] * myMat[2][aCol];
+      aProd[aRow][aCol] = theOther.myMat[aRow][0] * myMat[0][aCol] + theOther.myMat[aRow][1] * myMat[1][aCol] +
+                          theOther.myMat[aRow][2] * myMat[2][aCol];
     }
   }
   for (int aRow = 0; aRow < 3; ++aRow)

@@ -26,19 +26,18 @@ public:
   gp_Pnt() {}
 
   //! The point located at theCoord.
-  gp_Pnt(const gp_XYZ& theCoord)
-  : myXYZ(theCoord)
-  {
-  }
+  gp_Pnt(const gp_XYZ& theCoord) : myXYZ(theCoord) {}
 
   //! The point (theXp, theYp, theZp).
-  gp_Pnt(const Standard_Real theXp, const Standard_Real theYp, const Standard_Real theZp)
-  : myXYZ(theXp, theYp, theZp)
+  gp_Pnt(const Standard_Real theXp, const Standard_Real theYp, const Standard_Real theZp) : myXYZ(theXp, theYp, theZp)
   {
   }
 
   //! Sets coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
+  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
+  {
+    myXYZ.SetCoord(theIndex, theXi);
+  }
 
   //! Sets the three coordinates.
   void SetCoord(const Standard_Real theXp, const Standard_Real theYp, const Standard_Real theZp)
@@ -77,7 +76,8 @@ public:
   //! Writable access to the coordinates.
   gp_XYZ& ChangeCoord() { return myXYZ; }
 
-  //! Moves this to the barycentre of itself (weight theAlpha) and theP (weight theBeta); a zero weight sum is not checked.
+  //! Moves this to the barycentre of itself (weight theAlpha) and theP (weight theBeta); a zero weight sum is not
+  //! checked.
   void BaryCenter(const Standard_Real theAlpha, const gp_Pnt& theP, const Standard_Real theBeta)
   {
     myXYZ.SetLinearForm(theAlpha, myXYZ, theBeta, theP.myXYZ);
@@ -186,10 +186,7 @@ TKMATHLITE_NS_END
 
 TKMATHLITE_NS_BEGIN
 
-inline Standard_Real gp_Pnt::Distance(const gp_Pnt& theOther) const
-{
-  return __builtin_sqrt(SquareDistance(theOther));
-}
+inline Standard_Real gp_Pnt::Distance(const gp_Pnt& theOther) const { return __builtin_sqrt(SquareDistance(theOther)); }
 
 inline Standard_Real gp_Pnt::SquareDistance(const gp_Pnt& theOther) const
 {
@@ -219,10 +216,7 @@ inline void gp_Pnt::Scale(const gp_Pnt& theP, const Standard_Real theS)
   myXYZ.Add(aCentrePart);
 }
 
-inline void gp_Pnt::Translate(const gp_Vec& theV)
-{
-  myXYZ.Add(theV.XYZ());
-}
+inline void gp_Pnt::Translate(const gp_Vec& theV) { myXYZ.Add(theV.XYZ()); }
 
 inline gp_Pnt gp_Pnt::Translated(const gp_Vec& theV) const
 {

@@ -17,29 +17,16 @@ public:
   DEFINE_STANDARD_ALLOC
 
   //! The identity rotation (0, 0, 0, 1).
-  gp_Quaternion()
-  : myX(0.0),
-    myY(0.0),
-    myZ(0.0),
-    myW(1.0)
-  {
-  }
+  gp_Quaternion() : myX(0.0), myY(0.0), myZ(0.0), myW(1.0) {}
 
   //! The quaternion with exactly these four components, not normalized.
-  gp_Quaternion(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ,
-                const Standard_Real theW)
-  : myX(theX),
-    myY(theY),
-    myZ(theZ),
-    myW(theW)
+  gp_Quaternion(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ, const Standard_Real theW)
+      : myX(theX), myY(theY), myZ(theZ), myW(theW)
   {
   }
 
   //! The shortest-arc rotation that turns theVecFrom onto theVecTo (see SetRotation).
-  gp_Quaternion(const gp_Vec& theVecFrom, const gp_Vec& theVecTo)
-  {
-    SetRotation(theVecFrom, theVecTo);
-  }
+  gp_Quaternion(const gp_Vec& theVecFrom, const gp_Vec& theVecTo) { SetRotation(theVecFrom, theVecTo); }
 
   //! The shortest-arc rotation that turns theVecFrom onto theVecTo; theHelpCrossVec picks the
   //! half-turn axis for opposite vectors (see SetRotation).
@@ -49,10 +36,7 @@ public:
   }
 
   //! The unit rotation by theAngle radians about theAxis; throws Standard_ConstructionError for a null axis.
-  gp_Quaternion(const gp_Vec& theAxis, const Standard_Real theAngle)
-  {
-    SetVectorAndAngle(theAxis, theAngle);
-  }
+  gp_Quaternion(const gp_Vec& theAxis, const Standard_Real theAngle) { SetVectorAndAngle(theAxis, theAngle); }
 
   //! The rotation held by the rotation matrix theMat (see SetMatrix).
   gp_Quaternion(const gp_Mat& theMat) { SetMatrix(theMat); }
@@ -66,8 +50,7 @@ public:
 
   //! As SetRotation(theVecFrom, theVecTo); only when the two point opposite ways is the
   //! half-turn axis taken from theHelpCrossVec (crossed with theVecFrom) instead of guessed.
-  Standard_EXPORT void SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
-                                   const gp_Vec& theHelpCrossVec);
+  Standard_EXPORT void SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo, const gp_Vec& theHelpCrossVec);
 
   //! Makes this the unit rotation by theAngle radians about theAxis; throws
   //! Standard_ConstructionError for a null axis.
@@ -91,12 +74,11 @@ public:
 
   //! The three angles of this rotation in the convention theOrder. At gimbal lock one angle is set
   //! to 0; the zero quaternion gives NaN angles (its matrix is NaN).
-  Standard_EXPORT void GetEulerAngles(const gp_EulerSequence theOrder, Standard_Real& theAlpha,
-                                      Standard_Real& theBeta, Standard_Real& theGamma) const;
+  Standard_EXPORT void GetEulerAngles(const gp_EulerSequence theOrder, Standard_Real& theAlpha, Standard_Real& theBeta,
+                                      Standard_Real& theGamma) const;
 
   //! Replaces the four components.
-  void Set(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ,
-           const Standard_Real theW);
+  void Set(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ, const Standard_Real theW);
 
   //! Copies the four components of theQuaternion.
   void Set(const gp_Quaternion& theQuaternion);
@@ -144,8 +126,7 @@ public:
   Standard_NODISCARD gp_Quaternion Inverted() const
   {
     const Standard_Real anInvSquare = 1.0 / SquareNorm();
-    return gp_Quaternion(-myX * anInvSquare, -myY * anInvSquare, -myZ * anInvSquare,
-                         myW * anInvSquare);
+    return gp_Quaternion(-myX * anInvSquare, -myY * anInvSquare, -myZ * anInvSquare, myW * anInvSquare);
   }
 
   //! x^2 + y^2 + z^2 + w^2, summed in that order.
@@ -167,10 +148,7 @@ public:
   }
 
   //! Same as Scaled(theScale).
-  Standard_NODISCARD gp_Quaternion operator*(const Standard_Real theScale) const
-  {
-    return Scaled(theScale);
-  }
+  Standard_NODISCARD gp_Quaternion operator*(const Standard_Real theScale) const { return Scaled(theScale); }
 
   //! Divides by |x| + |y| + |z| + |w| so the norm lands in [1/2, 1] cheaply; the zero
   //! quaternion becomes the identity.
@@ -197,38 +175,27 @@ public:
   //! The component-wise sum (a blend of rotations, not a composition).
   Standard_NODISCARD gp_Quaternion Added(const gp_Quaternion& theOther) const
   {
-    return gp_Quaternion(myX + theOther.myX, myY + theOther.myY, myZ + theOther.myZ,
-                         myW + theOther.myW);
+    return gp_Quaternion(myX + theOther.myX, myY + theOther.myY, myZ + theOther.myZ, myW + theOther.myW);
   }
 
   //! Same as Added(theOther).
-  Standard_NODISCARD gp_Quaternion operator+(const gp_Quaternion& theOther) const
-  {
-    return Added(theOther);
-  }
+  Standard_NODISCARD gp_Quaternion operator+(const gp_Quaternion& theOther) const { return Added(theOther); }
 
   //! The component-wise difference (a blend of rotations, not a composition).
   Standard_NODISCARD gp_Quaternion Subtracted(const gp_Quaternion& theOther) const
   {
-    return gp_Quaternion(myX - theOther.myX, myY - theOther.myY, myZ - theOther.myZ,
-                         myW - theOther.myW);
+    return gp_Quaternion(myX - theOther.myX, myY - theOther.myY, myZ - theOther.myZ, myW - theOther.myW);
   }
 
   //! Same as Subtracted(theOther).
-  Standard_NODISCARD gp_Quaternion operator-(const gp_Quaternion& theOther) const
-  {
-    return Subtracted(theOther);
-  }
+  Standard_NODISCARD gp_Quaternion operator-(const gp_Quaternion& theOther) const { return Subtracted(theOther); }
 
   //! The Hamilton product this * theOther: the rotation theOther followed by this one.
   //! Not commutative.
   Standard_NODISCARD gp_Quaternion Multiplied(const gp_Quaternion& theOther) const;
 
   //! Same as Multiplied(theOther).
-  Standard_NODISCARD gp_Quaternion operator*(const gp_Quaternion& theOther) const
-  {
-    return Multiplied(theOther);
-  }
+  Standard_NODISCARD gp_Quaternion operator*(const gp_Quaternion& theOther) const { return Multiplied(theOther); }
 
   //! Adds theOther component by component.
   void Add(const gp_Quaternion& theOther);
@@ -271,8 +238,8 @@ private:
   Standard_Real myW;
 };
 
-inline void gp_Quaternion::Set(const Standard_Real theX, const Standard_Real theY,
-                               const Standard_Real theZ, const Standard_Real theW)
+inline void gp_Quaternion::Set(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ,
+                               const Standard_Real theW)
 {
   myX = theX;
   myY = theY;

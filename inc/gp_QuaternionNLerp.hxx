@@ -12,8 +12,7 @@ class gp_QuaternionNLerp
 {
 public:
   //! The blend at parameter theT (0 gives theQStart, 1 theQEnd) between the normalized ends.
-  static gp_Quaternion Interpolate(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd,
-                                   Standard_Real theT)
+  static gp_Quaternion Interpolate(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd, Standard_Real theT)
   {
     gp_Quaternion aResult;
     gp_QuaternionNLerp aTool(theQStart, theQEnd);
@@ -27,10 +26,7 @@ public:
   gp_QuaternionNLerp() {}
 
   //! A tool interpolating between theQStart and theQEnd (normalized first).
-  gp_QuaternionNLerp(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd)
-  {
-    Init(theQStart, theQEnd);
-  }
+  gp_QuaternionNLerp(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd) { Init(theQStart, theQEnd); }
 
   //! Sets the ends, normalizing both (a zero quaternion becomes the identity).
   void Init(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd)
@@ -51,10 +47,7 @@ public:
   }
 
   //! Stores in theResultQ the blend start + theT * (end - start).
-  void Interpolate(Standard_Real theT, gp_Quaternion& theResultQ) const
-  {
-    theResultQ = myQStart + myQEnd * theT;
-  }
+  void Interpolate(Standard_Real theT, gp_Quaternion& theResultQ) const { theResultQ = myQStart + myQEnd * theT; }
 
 private:
   gp_Quaternion myQStart; //!< the start

@@ -13,8 +13,7 @@ class gp_QuaternionSLerp
 {
 public:
   //! The rotation at parameter theT (0 gives theQStart, 1 theQEnd) between the normalized ends.
-  static gp_Quaternion Interpolate(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd,
-                                   Standard_Real theT)
+  static gp_Quaternion Interpolate(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd, Standard_Real theT)
   {
     gp_Quaternion aResult;
     gp_QuaternionSLerp aTool(theQStart, theQEnd);
@@ -27,10 +26,7 @@ public:
   gp_QuaternionSLerp() {}
 
   //! A tool interpolating between theQStart and theQEnd (normalized first).
-  gp_QuaternionSLerp(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd)
-  {
-    Init(theQStart, theQEnd);
-  }
+  gp_QuaternionSLerp(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd) { Init(theQStart, theQEnd); }
 
   //! Sets the ends, normalizing both (a zero quaternion becomes the identity).
   void Init(const gp_Quaternion& theQStart, const gp_Quaternion& theQEnd)

@@ -20,7 +20,7 @@ class gp_Vec;
 
 // Some platform headers (windows.h) provide a SetForm macro, which would rewrite the member name.
 #if defined(SetForm)
-  #undef SetForm
+#undef SetForm
 #endif
 
 //! The map x -> s * (M * x) + t of 3D space, with s the scale factor, M the homogeneous
@@ -198,11 +198,7 @@ TKMATHLITE_NS_END
 
 TKMATHLITE_NS_BEGIN
 
-inline gp_Trsf::gp_Trsf()
-: myScale(1.0),
-  myForm(gp_Identity),
-  myMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1),
-  myLoc(0.0, 0.0, 0.0)
+inline gp_Trsf::gp_Trsf() : myScale(1.0), myForm(gp_Identity), myMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1), myLoc(0.0, 0.0, 0.0)
 {
 }
 
@@ -231,7 +227,8 @@ inline void gp_Trsf::SetTranslation(const gp_Pnt& theP1, const gp_Pnt& theP2)
   myForm = gp_Translation;
 }
 
-TKMATHLITE_CHECKED_INLINE Standard_Real gp_Trsf::Value(const Standard_Integer theRow, const Standard_Integer theCol) const
+TKMATHLITE_CHECKED_INLINE Standard_Real gp_Trsf::Value(const Standard_Integer theRow,
+                                                       const Standard_Integer theCol) const
 {
   Standard_OutOfRange_Raise_if(theRow < 1 || theRow > 3 || theCol < 1 || theCol > 4,
                                "gp_Trsf::Value: index outside rows 1..3, columns 1..4");

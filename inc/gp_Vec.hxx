@@ -29,14 +29,10 @@ public:
   gp_Vec(const gp_Dir& theV);
 
   //! Takes its X, Y, Z from theCoord.
-  gp_Vec(const gp_XYZ& theCoord)
-  : myXYZ(theCoord)
-  {
-  }
+  gp_Vec(const gp_XYZ& theCoord) : myXYZ(theCoord) {}
 
   //! The vector (theXv, theYv, theZv).
-  gp_Vec(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
-  : myXYZ(theXv, theYv, theZv)
+  gp_Vec(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv) : myXYZ(theXv, theYv, theZv)
   {
   }
 
@@ -44,7 +40,10 @@ public:
   gp_Vec(const gp_Pnt& theP1, const gp_Pnt& theP2);
 
   //! Sets coordinate theIndex (1..3); throws Standard_OutOfRange for any other index (No_Exception: Z).
-  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi) { myXYZ.SetCoord(theIndex, theXi); }
+  TKMATHLITE_CHECKED_INLINE void SetCoord(const Standard_Integer theIndex, const Standard_Real theXi)
+  {
+    myXYZ.SetCoord(theIndex, theXi);
+  }
 
   //! Sets the three coordinates.
   void SetCoord(const Standard_Real theXv, const Standard_Real theYv, const Standard_Real theZv)
@@ -90,14 +89,16 @@ public:
   Standard_Boolean IsNormal(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const;
 
   //! True when pi - angle <= theAngularTolerance; throws gp_VectorWithNullMagnitude for a null vector.
-  TKMATHLITE_CHECKED_INLINE Standard_Boolean IsOpposite(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
+  TKMATHLITE_CHECKED_INLINE Standard_Boolean IsOpposite(const gp_Vec& theOther,
+                                                        const Standard_Real theAngularTolerance) const
   {
     const Standard_Real aGap = M_PI - Angle(theOther);
     return aGap <= theAngularTolerance;
   }
 
   //! True when the angle is within theAngularTolerance of 0 or of pi; throws for a null vector.
-  TKMATHLITE_CHECKED_INLINE Standard_Boolean IsParallel(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
+  TKMATHLITE_CHECKED_INLINE Standard_Boolean IsParallel(const gp_Vec& theOther,
+                                                        const Standard_Real theAngularTolerance) const
   {
     const Standard_Real anAngle = Angle(theOther);
     return anAngle <= theAngularTolerance || M_PI - anAngle <= theAngularTolerance;
@@ -337,17 +338,12 @@ TKMATHLITE_NS_END
 
 TKMATHLITE_NS_BEGIN
 
-inline gp_Vec::gp_Vec(const gp_Dir& theV)
-{
-  myXYZ = theV.XYZ();
-}
+inline gp_Vec::gp_Vec(const gp_Dir& theV) { myXYZ = theV.XYZ(); }
 
-inline gp_Vec::gp_Vec(const gp_Pnt& theP1, const gp_Pnt& theP2)
-{
-  myXYZ = theP2.XYZ().Subtracted(theP1.XYZ());
-}
+inline gp_Vec::gp_Vec(const gp_Pnt& theP1, const gp_Pnt& theP2) { myXYZ = theP2.XYZ().Subtracted(theP1.XYZ()); }
 
-TKMATHLITE_CHECKED_INLINE Standard_Boolean gp_Vec::IsNormal(const gp_Vec& theOther, const Standard_Real theAngularTolerance) const
+TKMATHLITE_CHECKED_INLINE Standard_Boolean gp_Vec::IsNormal(const gp_Vec& theOther,
+                                                            const Standard_Real theAngularTolerance) const
 {
   Standard_Real aGap = M_PI / 2.0 - Angle(theOther);
   if (aGap < 0)
@@ -359,17 +355,16 @@ TKMATHLITE_CHECKED_INLINE Standard_Boolean gp_Vec::IsNormal(const gp_Vec& theOth
 
 TKMATHLITE_CHECKED_INLINE Standard_Real gp_Vec::Angle(const gp_Vec& theOther) const
 {
-  gp_VectorWithNullMagnitude_Raise_if(myXYZ.Modulus() <= gp::Resolution()
-                                        || theOther.myXYZ.Modulus() <= gp::Resolution(),
-                                      " ");
+  gp_VectorWithNullMagnitude_Raise_if(
+      myXYZ.Modulus() <= gp::Resolution() || theOther.myXYZ.Modulus() <= gp::Resolution(), " ");
   return gp_Dir(myXYZ).Angle(gp_Dir(theOther));
 }
 
 TKMATHLITE_CHECKED_INLINE Standard_Real gp_Vec::AngleWithRef(const gp_Vec& theOther, const gp_Vec& theVRef) const
 {
-  gp_VectorWithNullMagnitude_Raise_if(myXYZ.Modulus() <= gp::Resolution()
-                                        || theVRef.myXYZ.Modulus() <= gp::Resolution()
-                                        || theOther.myXYZ.Modulus() <= gp::Resolution(),
+  gp_VectorWithNullMagnitude_Raise_if(myXYZ.Modulus() <= gp::Resolution() ||
+                                          theVRef.myXYZ.Modulus() <= gp::Resolution() ||
+                                          theOther.myXYZ.Modulus() <= gp::Resolution(),
                                       " ");
   return gp_Dir(myXYZ).AngleWithRef(gp_Dir(theOther), gp_Dir(theVRef));
 }
@@ -391,10 +386,7 @@ inline void gp_Vec::Rotate(const gp_Ax1& theA1, const Standard_Real theAng)
 }
 
 //! theScalar times theV.
-inline gp_Vec operator*(const Standard_Real theScalar, const gp_Vec& theV)
-{
-  return theV.Multiplied(theScalar);
-}
+inline gp_Vec operator*(const Standard_Real theScalar, const gp_Vec& theV) { return theV.Multiplied(theScalar); }
 
 TKMATHLITE_NS_END
 

@@ -5,12 +5,14 @@
 #include "Standard_DefineException.hxx"
 #include "Standard_DomainError.hxx"
 
-//! Throws gp_VectorWithNullMagnitude when CONDITION holds, unless No_Exception or No_gp_VectorWithNullMagnitude is defined.
+//! Throws gp_VectorWithNullMagnitude when CONDITION holds, unless No_Exception or No_gp_VectorWithNullMagnitude is
+//! defined.
 #if defined(No_Exception) || defined(No_gp_VectorWithNullMagnitude)
-  #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)
+#define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)
 #else
-  #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE) \
-    if (CONDITION) TKMathLite_ThrowFailure<gp_VectorWithNullMagnitude>(MESSAGE);
+#define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)                                                        \
+  if (CONDITION)                                                                                                       \
+    TKMathLite_ThrowFailure<gp_VectorWithNullMagnitude>(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

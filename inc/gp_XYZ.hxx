@@ -20,10 +20,7 @@ public:
   gp_XYZ() : x(0.), y(0.), z(0.) {}
 
   //! The triple (theX, theY, theZ).
-  gp_XYZ(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ)
-      : x(theX), y(theY), z(theZ)
-  {
-  }
+  gp_XYZ(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ) : x(theX), y(theY), z(theZ) {}
 
   //! Replaces the three coordinates.
   void SetCoord(const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ)
@@ -115,9 +112,7 @@ public:
   //! The cross product this ^ theOther.
   Standard_NODISCARD gp_XYZ Crossed(const gp_XYZ& theOther) const
   {
-    return gp_XYZ(y * theOther.z - z * theOther.y,
-                  z * theOther.x - x * theOther.z,
-                  x * theOther.y - y * theOther.x);
+    return gp_XYZ(y * theOther.z - z * theOther.y, z * theOther.x - x * theOther.z, x * theOther.y - y * theOther.x);
   }
 
   Standard_NODISCARD gp_XYZ operator^(const gp_XYZ& theOther) const { return Crossed(theOther); }
@@ -207,9 +202,8 @@ public:
   //! The product theMatrix * this.
   Standard_NODISCARD gp_XYZ Multiplied(const gp_Mat& theMatrix) const
   {
-    const Standard_Real (*aM)[3] = theMatrix.myMat;
-    return gp_XYZ(aM[0][0] * x + aM[0][1] * y + aM[0][2] * z,
-                  aM[1][0] * x + aM[1][1] * y + aM[1][2] * z,
+    const Standard_Real(*aM)[3] = theMatrix.myMat;
+    return gp_XYZ(aM[0][0] * x + aM[0][1] * y + aM[0][2] * z, aM[1][0] * x + aM[1][1] * y + aM[1][2] * z,
                   aM[2][0] * x + aM[2][1] * y + aM[2][2] * z);
   }
 
@@ -257,10 +251,8 @@ public:
   Standard_NODISCARD gp_XYZ operator-(const gp_XYZ& theOther) const { return Subtracted(theOther); }
 
   //! Sets this to theA1*theXYZ1 + theA2*theXYZ2 + theA3*theXYZ3 + theXYZ4, summed left to right.
-  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1,
-                     const Standard_Real theA2, const gp_XYZ& theXYZ2,
-                     const Standard_Real theA3, const gp_XYZ& theXYZ3,
-                     const gp_XYZ& theXYZ4)
+  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1, const Standard_Real theA2, const gp_XYZ& theXYZ2,
+                     const Standard_Real theA3, const gp_XYZ& theXYZ3, const gp_XYZ& theXYZ4)
   {
     x = theA1 * theXYZ1.x + theA2 * theXYZ2.x + theA3 * theXYZ3.x + theXYZ4.x;
     y = theA1 * theXYZ1.y + theA2 * theXYZ2.y + theA3 * theXYZ3.y + theXYZ4.y;
@@ -268,8 +260,7 @@ public:
   }
 
   //! Sets this to theA1*theXYZ1 + theA2*theXYZ2 + theA3*theXYZ3.
-  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1,
-                     const Standard_Real theA2, const gp_XYZ& theXYZ2,
+  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1, const Standard_Real theA2, const gp_XYZ& theXYZ2,
                      const Standard_Real theA3, const gp_XYZ& theXYZ3)
   {
     x = theA1 * theXYZ1.x + theA2 * theXYZ2.x + theA3 * theXYZ3.x;
@@ -278,8 +269,7 @@ public:
   }
 
   //! Sets this to theA1*theXYZ1 + theA2*theXYZ2 + theXYZ3.
-  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1,
-                     const Standard_Real theA2, const gp_XYZ& theXYZ2,
+  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1, const Standard_Real theA2, const gp_XYZ& theXYZ2,
                      const gp_XYZ& theXYZ3)
   {
     x = theA1 * theXYZ1.x + theA2 * theXYZ2.x + theXYZ3.x;
@@ -288,8 +278,7 @@ public:
   }
 
   //! Sets this to theA1*theXYZ1 + theA2*theXYZ2.
-  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1,
-                     const Standard_Real theA2, const gp_XYZ& theXYZ2)
+  void SetLinearForm(const Standard_Real theA1, const gp_XYZ& theXYZ1, const Standard_Real theA2, const gp_XYZ& theXYZ2)
   {
     x = theA1 * theXYZ1.x + theA2 * theXYZ2.x;
     y = theA1 * theXYZ1.y + theA2 * theXYZ2.y;
@@ -380,7 +369,7 @@ inline Standard_Real gp_XYZ::DotCross(const gp_XYZ& theCoord1, const gp_XYZ& the
 
 inline void gp_XYZ::Multiply(const gp_Mat& theMatrix)
 {
-  const Standard_Real (*aM)[3] = theMatrix.myMat;
+  const Standard_Real(*aM)[3] = theMatrix.myMat;
   const Standard_Real aNewX = aM[0][0] * x + aM[0][1] * y + aM[0][2] * z;
   const Standard_Real aNewY = aM[1][0] * x + aM[1][1] * y + aM[1][2] * z;
   z = aM[2][0] * x + aM[2][1] * y + aM[2][2] * z;
@@ -398,10 +387,7 @@ TKMATHLITE_CHECKED_INLINE void gp_XYZ::Normalize()
 }
 
 //! theMatrix * theCoord1.
-inline gp_XYZ operator*(const gp_Mat& theMatrix, const gp_XYZ& theCoord1)
-{
-  return theCoord1.Multiplied(theMatrix);
-}
+inline gp_XYZ operator*(const gp_Mat& theMatrix, const gp_XYZ& theCoord1) { return theCoord1.Multiplied(theMatrix); }
 
 //! theScalar times every coordinate of theCoord1.
 inline gp_XYZ operator*(const Standard_Real theScalar, const gp_XYZ& theCoord1)

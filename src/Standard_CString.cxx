@@ -18,10 +18,7 @@ locale_t cLocale()
 }
 } // namespace
 
-double Strtod(const char* theStr, char** theEnd)
-{
-  return strtod_l(theStr, theEnd, cLocale());
-}
+double Strtod(const char* theStr, char** theEnd) { return strtod_l(theStr, theEnd, cLocale()); }
 
 double Atof(const char* theStr) { return Strtod(theStr, nullptr); }
 

@@ -82,28 +82,21 @@ char* recordedStack()
 }
 } // namespace
 
-Standard_Failure::Standard_Failure()
-    : myMessage(nullptr),
-      myStackTrace(recordedStack())
-{
-}
+Standard_Failure::Standard_Failure() : myMessage(nullptr), myStackTrace(recordedStack()) {}
 
 Standard_Failure::Standard_Failure(const Standard_Failure& theOther)
-    : Standard_Transient(theOther),
-      myMessage(copyText(theOther.myMessage)),
+    : Standard_Transient(theOther), myMessage(copyText(theOther.myMessage)),
       myStackTrace(copyText(theOther.myStackTrace))
 {
 }
 
 Standard_Failure::Standard_Failure(const Standard_CString theDesc)
-    : myMessage(copyText(theDesc)),
-      myStackTrace(recordedStack())
+    : myMessage(copyText(theDesc)), myStackTrace(recordedStack())
 {
 }
 
 Standard_Failure::Standard_Failure(const Standard_CString theDesc, const Standard_CString theStackTrace)
-    : myMessage(copyText(theDesc)),
-      myStackTrace(copyText(theStackTrace))
+    : myMessage(copyText(theDesc)), myStackTrace(copyText(theStackTrace))
 {
 }
 
@@ -135,17 +128,11 @@ void Standard_Failure::Print(Standard_OStream& theStream) const
 
 Standard_CString Standard_Failure::GetMessageString() const { return textOf(myMessage); }
 
-void Standard_Failure::SetMessageString(const Standard_CString theMessage)
-{
-  replaceText(myMessage, theMessage);
-}
+void Standard_Failure::SetMessageString(const Standard_CString theMessage) { replaceText(myMessage, theMessage); }
 
 Standard_CString Standard_Failure::GetStackString() const { return textOf(myStackTrace); }
 
-void Standard_Failure::SetStackString(const Standard_CString theStack)
-{
-  replaceText(myStackTrace, theStack);
-}
+void Standard_Failure::SetStackString(const Standard_CString theStack) { replaceText(myStackTrace, theStack); }
 
 void Standard_Failure::Reraise() { Throw(); }
 

@@ -45,8 +45,9 @@ const Standard_Real kApproxCoef5 = -0x1.eec34e12f8533p-7;
 Standard_Real approxArcFromEnd(const Standard_Real theT)
 {
   const Standard_Real aPoly =
-    kApproxCoef0
-    + theT * (kApproxCoef1 + theT * (kApproxCoef2 + theT * (kApproxCoef3 + theT * (kApproxCoef4 + theT * kApproxCoef5))));
+      kApproxCoef0 +
+      theT *
+          (kApproxCoef1 + theT * (kApproxCoef2 + theT * (kApproxCoef3 + theT * (kApproxCoef4 + theT * kApproxCoef5))));
   return aPoly / std::sqrt(2.0 * theT);
 }
 
@@ -69,25 +70,16 @@ Standard_Real realOfBits(const std::uint64_t theBits)
 // that what remains of each helper is a comparison and a libm call: small enough for the compiler to
 // inline it into its callers, into user code too when the library is linked with -flto.
 #if defined(__GNUC__)
-  #define TKMATHLITE_COLD __attribute__((noinline, cold))
+#define TKMATHLITE_COLD __attribute__((noinline, cold))
 #else
-  #define TKMATHLITE_COLD
+#define TKMATHLITE_COLD
 #endif
 
-[[noreturn]] TKMATHLITE_COLD void raiseNullValue()
-{
-  throw Standard_NullValue();
-}
+[[noreturn]] TKMATHLITE_COLD void raiseNullValue() { throw Standard_NullValue(); }
 
-[[noreturn]] TKMATHLITE_COLD void raiseRangeError()
-{
-  throw Standard_RangeError();
-}
+[[noreturn]] TKMATHLITE_COLD void raiseRangeError() { throw Standard_RangeError(); }
 
-[[noreturn]] TKMATHLITE_COLD void raiseNumericError(const char* theMessage)
-{
-  throw Standard_NumericError(theMessage);
-}
+[[noreturn]] TKMATHLITE_COLD void raiseNumericError(const char* theMessage) { throw Standard_NumericError(theMessage); }
 } // namespace
 
 Standard_Integer HashCode(const Standard_Real theReal, const Standard_Integer theUpperBound)

@@ -25,9 +25,9 @@ namespace TKMathLite_Frames
 //! Throws Standard_ConstructionError when theV is the null vector.
 inline gp_Dir NormalTo(const gp_Dir& theV)
 {
-  const Standard_Real aX    = theV.X();
-  const Standard_Real aY    = theV.Y();
-  const Standard_Real aZ    = theV.Z();
+  const Standard_Real aX = theV.X();
+  const Standard_Real aY = theV.Y();
+  const Standard_Real aZ = theV.Z();
   const Standard_Real aAbsX = Abs(aX);
   const Standard_Real aAbsY = Abs(aY);
   const Standard_Real aAbsZ = Abs(aZ);
@@ -62,10 +62,10 @@ inline gp_Dir NormalTo(const gp_Dir& theV)
 //! Writes the frame's record: "Location", "Direction", "XDirection", "YDirection", in that order.
 inline void DumpJson(Standard_OStream& theOStream, const gp_Ax1& theAxis, const gp_Dir& theXDir, const gp_Dir& theYDir)
 {
-  const gp_Pnt&       aP = theAxis.Location();
-  const gp_Dir&       aN = theAxis.Direction();
-  const Standard_Real aLocation[3]   = {aP.X(), aP.Y(), aP.Z()};
-  const Standard_Real aDirection[3]  = {aN.X(), aN.Y(), aN.Z()};
+  const gp_Pnt& aP = theAxis.Location();
+  const gp_Dir& aN = theAxis.Direction();
+  const Standard_Real aLocation[3] = {aP.X(), aP.Y(), aP.Z()};
+  const Standard_Real aDirection[3] = {aN.X(), aN.Y(), aN.Z()};
   const Standard_Real aXDirection[3] = {theXDir.X(), theXDir.Y(), theXDir.Z()};
   const Standard_Real aYDirection[3] = {theYDir.X(), theYDir.Y(), theYDir.Z()};
   TKMathLite_Json::DumpRealValues(theOStream, "Location", aLocation, 3);
@@ -76,13 +76,11 @@ inline void DumpJson(Standard_OStream& theOStream, const gp_Ax1& theAxis, const 
 
 //! Reads one `"theName": [x, y, z]` field at thePos into theValue (values read before a failure
 //! stay stored). Same position and exception rules as ProcessStreamName and InitRealValues.
-inline Standard_Boolean ReadTriple(const std::string& theText,
-                                   const char*        theName,
-                                   Standard_Integer&  thePos,
-                                   gp_XYZ&            theValue)
+inline Standard_Boolean ReadTriple(const std::string& theText, const char* theName, Standard_Integer& thePos,
+                                   gp_XYZ& theValue)
 {
-  return TKMathLite_Json::ProcessStreamName(theText, theName, thePos)
-      && TKMathLite_Json::InitRealValues(theText, thePos, 3, theValue.ChangeData());
+  return TKMathLite_Json::ProcessStreamName(theText, theName, thePos) &&
+         TKMathLite_Json::InitRealValues(theText, thePos, 3, theValue.ChangeData());
 }
 
 //! The frame's InitFromJson: reads "Location", then "Direction", "XDirection" and "YDirection" from
@@ -91,15 +89,12 @@ inline Standard_Boolean ReadTriple(const std::string& theText,
 //! Standard_ConstructionError). False when a field is missing, or when the stored main direction
 //! differs from the one read by more than theTolerance (it normalized to NaN); theStreamPos moves
 //! past the record only on success.
-inline Standard_Boolean InitFromJson(const Standard_SStream& theSStream,
-                                     Standard_Integer&       theStreamPos,
-                                     gp_Ax1&                 theAxis,
-                                     gp_Dir&                 theXDir,
-                                     gp_Dir&                 theYDir,
-                                     const Standard_Real     theTolerance)
+inline Standard_Boolean InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos,
+                                     gp_Ax1& theAxis, gp_Dir& theXDir, gp_Dir& theYDir,
+                                     const Standard_Real theTolerance)
 {
   const std::string aText = TKMathLite_Json::Text(theSStream);
-  Standard_Integer  aPos  = theStreamPos;
+  Standard_Integer aPos = theStreamPos;
 
   gp_XYZ aLocation;
   if (!ReadTriple(aText, "Location", aPos, aLocation))
@@ -109,8 +104,8 @@ inline Standard_Boolean InitFromJson(const Standard_SStream& theSStream,
   theAxis.SetLocation(gp_Pnt(aLocation));
 
   gp_XYZ aDirection, aXDirection, aYDirection;
-  if (!ReadTriple(aText, "Direction", aPos, aDirection) || !ReadTriple(aText, "XDirection", aPos, aXDirection)
-      || !ReadTriple(aText, "YDirection", aPos, aYDirection))
+  if (!ReadTriple(aText, "Direction", aPos, aDirection) || !ReadTriple(aText, "XDirection", aPos, aXDirection) ||
+      !ReadTriple(aText, "YDirection", aPos, aYDirection))
   {
     return Standard_False;
   }

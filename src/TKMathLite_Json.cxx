@@ -20,23 +20,16 @@ const char* const kValueSeparator = ", ";
 const std::size_t kValueSeparatorLength = 2;
 
 //! Throws the exception the reference's string code raises for an index outside the text.
-void throwOutOfRange(const char* theWhat)
-{
-  throw Standard_OutOfRange(theWhat);
-}
+void throwOutOfRange(const char* theWhat) { throw Standard_OutOfRange(theWhat); }
 
 //! Length of theText as the 1-based position of its last character.
-Standard_Integer lastPos(const std::string& theText)
-{
-  return static_cast<Standard_Integer>(theText.size());
-}
+Standard_Integer lastPos(const std::string& theText) { return static_cast<Standard_Integer>(theText.size()); }
 
 //! True when theText, from the 1-based position thePos (valid), starts with thePrefix.
 bool startsWithAt(const std::string& theText, const Standard_Integer thePos, const std::string& thePrefix)
 {
   const std::size_t aStart = static_cast<std::size_t>(thePos - 1);
-  return theText.size() - aStart >= thePrefix.size()
-      && theText.compare(aStart, thePrefix.size(), thePrefix) == 0;
+  return theText.size() - aStart >= thePrefix.size() && theText.compare(aStart, thePrefix.size(), thePrefix) == 0;
 }
 
 //! 1-based position of the first occurrence of thePattern in theText at or after the 1-based
@@ -96,9 +89,7 @@ Standard_Boolean readReal(const std::string& theValueText, Standard_Real& theVal
 
 //! Reader steps 4-6 with value k stored through theStore(k, value).
 template <typename Store>
-Standard_Boolean readValues(const std::string& theText,
-                            Standard_Integer& thePos,
-                            const Standard_Integer theCount,
+Standard_Boolean readValues(const std::string& theText, Standard_Integer& thePos, const Standard_Integer theCount,
                             Store theStore)
 {
   const Standard_Integer aBracketPos = thePos; // the "[", skipped without a look
@@ -127,8 +118,7 @@ Standard_Boolean readValues(const std::string& theText,
       throwOutOfRange("TKMathLite_Json: missing or empty value");
     }
     Standard_Real aValue = 0.0;
-    if (!readReal(aValues.substr(static_cast<std::size_t>(aStart - 1),
-                                 static_cast<std::size_t>(anEnd - aStart)),
+    if (!readReal(aValues.substr(static_cast<std::size_t>(aStart - 1), static_cast<std::size_t>(anEnd - aStart)),
                   aValue))
     {
       return Standard_False;
@@ -162,10 +152,7 @@ struct ScatteredStore
 };
 
 //! The text of theValueText up to its first NUL (what a C string copy of it keeps).
-std::string cutAtNul(const std::string& theValueText)
-{
-  return std::string(theValueText.c_str());
-}
+std::string cutAtNul(const std::string& theValueText) { return std::string(theValueText.c_str()); }
 } // namespace
 
 namespace TKMathLite_Json
@@ -181,18 +168,16 @@ void AddValuesSeparator(Standard_OStream& theOStream)
     return;
   }
   const bool endsWithBrace = aText[aText.size() - 1] == '{';
-  const bool endsWithSeparator = aText.size() >= kValueSeparatorLength
-                              && aText.compare(aText.size() - kValueSeparatorLength,
-                                               kValueSeparatorLength, kValueSeparator) == 0;
+  const bool endsWithSeparator =
+      aText.size() >= kValueSeparatorLength &&
+      aText.compare(aText.size() - kValueSeparatorLength, kValueSeparatorLength, kValueSeparator) == 0;
   if (!endsWithBrace && !endsWithSeparator)
   {
     theOStream << kValueSeparator;
   }
 }
 
-void DumpRealValues(Standard_OStream& theOStream,
-                    const char* theName,
-                    const Standard_Real* theValues,
+void DumpRealValues(Standard_OStream& theOStream, const char* theName, const Standard_Real* theValues,
                     const Standard_Integer theCount)
 {
   AddValuesSeparator(theOStream);
@@ -228,10 +213,7 @@ void DumpIntegerField(Standard_OStream& theOStream, const char* theKey, const St
   theOStream << theValue;
 }
 
-std::string Text(const Standard_SStream& theSStream)
-{
-  return cutAtNul(theSStream.str());
-}
+std::string Text(const Standard_SStream& theSStream) { return cutAtNul(theSStream.str()); }
 
 Standard_Boolean ProcessStreamName(const std::string& theText, const char* theName, Standard_Integer& thePos)
 {
@@ -246,29 +228,22 @@ Standard_Boolean ProcessStreamName(const std::string& theText, const char* theNa
   return matchKey(theText, theName, thePos);
 }
 
-Standard_Boolean InitRealValues(const std::string& theText,
-                                Standard_Integer& thePos,
-                                const Standard_Integer theCount,
+Standard_Boolean InitRealValues(const std::string& theText, Standard_Integer& thePos, const Standard_Integer theCount,
                                 Standard_Real* theValues)
 {
   const ContiguousStore aStore = {theValues};
   return readValues(theText, thePos, theCount, aStore);
 }
 
-Standard_Boolean InitRealValues(const std::string& theText,
-                                Standard_Integer& thePos,
-                                const Standard_Integer theCount,
+Standard_Boolean InitRealValues(const std::string& theText, Standard_Integer& thePos, const Standard_Integer theCount,
                                 Standard_Real* const* theTargets)
 {
   const ScatteredStore aStore = {theTargets};
   return readValues(theText, thePos, theCount, aStore);
 }
 
-Standard_Boolean InitVector(const Standard_SStream& theSStream,
-                            const char* theName,
-                            Standard_Integer& thePos,
-                            const Standard_Integer theCount,
-                            Standard_Real* theValues)
+Standard_Boolean InitVector(const Standard_SStream& theSStream, const char* theName, Standard_Integer& thePos,
+                            const Standard_Integer theCount, Standard_Real* theValues)
 {
   const std::string aText = Text(theSStream);
   Standard_Integer aPos = thePos;
@@ -370,9 +345,7 @@ Standard_Real RealValue(const std::string& theValue)
   return aValue;
 }
 
-Standard_Boolean InitIntegerField(const std::string& theText,
-                                  const char* theKey,
-                                  Standard_Integer& thePos,
+Standard_Boolean InitIntegerField(const std::string& theText, const char* theKey, Standard_Integer& thePos,
                                   Standard_Integer& theValue)
 {
   Standard_Integer aPos = thePos;
@@ -390,9 +363,7 @@ Standard_Boolean InitIntegerField(const std::string& theText,
   return Standard_True;
 }
 
-Standard_Boolean InitRealField(const std::string& theText,
-                               const char* theKey,
-                               Standard_Integer& thePos,
+Standard_Boolean InitRealField(const std::string& theText, const char* theKey, Standard_Integer& thePos,
                                Standard_Real& theValue)
 {
   Standard_Integer aPos = thePos;

@@ -36,17 +36,14 @@ Standard_EXPORT void AddValuesSeparator(Standard_OStream& theOStream);
 
 //! Separator rule, then `"theName": [v1, v2, ..., vN]` as separate insertions: `"`, theName,
 //! `": [`, then each value (", " before all but the first) through operator<<(double), then `]`.
-Standard_EXPORT void DumpRealValues(Standard_OStream& theOStream,
-                                    const char* theName,
-                                    const Standard_Real* theValues,
+Standard_EXPORT void DumpRealValues(Standard_OStream& theOStream, const char* theName, const Standard_Real* theValues,
                                     const Standard_Integer theCount);
 
 //! Separator rule, then `"theKey": value` as the insertions `"`, theKey, `": `, value (a double).
 Standard_EXPORT void DumpRealField(Standard_OStream& theOStream, const char* theKey, const Standard_Real theValue);
 
 //! Separator rule, then `"theKey": value` as the insertions `"`, theKey, `": `, value (an int).
-Standard_EXPORT void DumpIntegerField(Standard_OStream& theOStream,
-                                      const char* theKey,
+Standard_EXPORT void DumpIntegerField(Standard_OStream& theOStream, const char* theKey,
                                       const Standard_Integer theValue);
 
 //! The whole text of theSStream (str(), whatever its read position), cut at the first NUL.
@@ -57,8 +54,7 @@ Standard_EXPORT std::string Text(const Standard_SStream& theSStream);
 //! true. Returns false for an empty text or thePos past the end (thePos unchanged), or for another
 //! name (thePos then already moved past a leading ", ", as the reference does).
 //! Throws Standard_OutOfRange for thePos < 1, or when the text ends right after the ", ".
-Standard_EXPORT Standard_Boolean ProcessStreamName(const std::string& theText,
-                                                   const char* theName,
+Standard_EXPORT Standard_Boolean ProcessStreamName(const std::string& theText, const char* theName,
                                                    Standard_Integer& thePos);
 
 //! Reader steps 4-6: thePos is at the "[" (not checked); reads theCount values separated by ", "
@@ -67,38 +63,29 @@ Standard_EXPORT Standard_Boolean ProcessStreamName(const std::string& theText,
 //! (thePos unchanged) when a value does not start with a number (Strtod reads nothing); throws
 //! Standard_OutOfRange when the text is truncated, a separator or the "]" is missing, or a value
 //! is empty. Values read before a failure stay stored.
-Standard_EXPORT Standard_Boolean InitRealValues(const std::string& theText,
-                                                Standard_Integer& thePos,
-                                                const Standard_Integer theCount,
-                                                Standard_Real* theValues);
+Standard_EXPORT Standard_Boolean InitRealValues(const std::string& theText, Standard_Integer& thePos,
+                                                const Standard_Integer theCount, Standard_Real* theValues);
 
 //! Same as above, but value k is stored through theTargets[k] (for fields that are not contiguous).
-Standard_EXPORT Standard_Boolean InitRealValues(const std::string& theText,
-                                                Standard_Integer& thePos,
-                                                const Standard_Integer theCount,
-                                                Standard_Real* const* theTargets);
+Standard_EXPORT Standard_Boolean InitRealValues(const std::string& theText, Standard_Integer& thePos,
+                                                const Standard_Integer theCount, Standard_Real* const* theTargets);
 
 //! A whole record: Text, ProcessStreamName, InitRealValues; thePos is updated only on success.
 //! This is the complete InitFromJson of gp_XYZ, gp_Dir (raw values, no normalisation) and gp_Pnt.
-Standard_EXPORT Standard_Boolean InitVector(const Standard_SStream& theSStream,
-                                            const char* theName,
-                                            Standard_Integer& thePos,
-                                            const Standard_Integer theCount,
+Standard_EXPORT Standard_Boolean InitVector(const Standard_SStream& theSStream, const char* theName,
+                                            Standard_Integer& thePos, const Standard_Integer theCount,
                                             Standard_Real* theValues);
 
 //! Key step of a `"key": value` field, as OCCT's Standard_Dump::ProcessFieldName does for the key
 //! as it appears in the text (pass "shape", "scale", not a C++ variable name). Same position and
 //! exception rules as ProcessStreamName; on success thePos is at the first character of the value.
-Standard_EXPORT Standard_Boolean ProcessFieldName(const std::string& theText,
-                                                  const char* theKey,
+Standard_EXPORT Standard_Boolean ProcessFieldName(const std::string& theText, const char* theKey,
                                                   Standard_Integer& thePos);
 
 //! Value step of a `"key": value` field (Standard_Dump::InitValue): from thePos, the value text
 //! runs up to the next ", " or the end of the text (see the source for the exact rule). On success
 //! stores it in theValue, moves thePos past it and returns true.
-Standard_EXPORT Standard_Boolean InitValue(const std::string& theText,
-                                           Standard_Integer& thePos,
-                                           std::string& theValue);
+Standard_EXPORT Standard_Boolean InitValue(const std::string& theText, Standard_Integer& thePos, std::string& theValue);
 
 //! True when theValue reads as an integer (TCollection_AsciiString::IsIntegerValue rules).
 Standard_EXPORT Standard_Boolean IsIntegerValue(const std::string& theValue);
@@ -112,15 +99,11 @@ Standard_EXPORT Standard_Real RealValue(const std::string& theValue);
 //! A whole integer field `"theKey": n` (OCCT_INIT_FIELD_VALUE_INTEGER): ProcessFieldName,
 //! InitValue, IsIntegerValue; on success stores theValue, updates thePos and returns true;
 //! otherwise false with thePos and theValue unchanged (exceptions propagate).
-Standard_EXPORT Standard_Boolean InitIntegerField(const std::string& theText,
-                                                  const char* theKey,
-                                                  Standard_Integer& thePos,
-                                                  Standard_Integer& theValue);
+Standard_EXPORT Standard_Boolean InitIntegerField(const std::string& theText, const char* theKey,
+                                                  Standard_Integer& thePos, Standard_Integer& theValue);
 
 //! A whole real field `"theKey": r` (OCCT_INIT_FIELD_VALUE_REAL), same rules with IsRealValue.
-Standard_EXPORT Standard_Boolean InitRealField(const std::string& theText,
-                                               const char* theKey,
-                                               Standard_Integer& thePos,
+Standard_EXPORT Standard_Boolean InitRealField(const std::string& theText, const char* theKey, Standard_Integer& thePos,
                                                Standard_Real& theValue);
 
 } // namespace TKMathLite_Json

@@ -15,15 +15,15 @@ namespace TKMathLite_Reflect
 //! alone and each row summed left to right, from the old coordinates.
 inline void ThroughLine(gp_XYZ& theXYZ, const Standard_Real theA, const Standard_Real theB, const Standard_Real theC)
 {
-  const Standard_Real anAB   = 2.0 * theA * theB;
-  const Standard_Real anAC   = 2.0 * theA * theC;
-  const Standard_Real aBC    = 2.0 * theB * theC;
+  const Standard_Real anAB = 2.0 * theA * theB;
+  const Standard_Real anAC = 2.0 * theA * theC;
+  const Standard_Real aBC = 2.0 * theB * theC;
   const Standard_Real aDiagA = 2.0 * theA * theA - 1.0;
   const Standard_Real aDiagB = 2.0 * theB * theB - 1.0;
   const Standard_Real aDiagC = 2.0 * theC * theC - 1.0;
-  const Standard_Real aX     = theXYZ.X();
-  const Standard_Real aY     = theXYZ.Y();
-  const Standard_Real aZ     = theXYZ.Z();
+  const Standard_Real aX = theXYZ.X();
+  const Standard_Real aY = theXYZ.Y();
+  const Standard_Real aZ = theXYZ.Z();
   theXYZ.SetX(aDiagA * aX + anAB * aY + anAC * aZ);
   theXYZ.SetY(anAB * aX + aDiagB * aY + aBC * aZ);
   theXYZ.SetZ(anAC * aX + aBC * aY + aDiagC * aZ);

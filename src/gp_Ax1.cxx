@@ -10,8 +10,7 @@
 
 TKMATHLITE_NS_BEGIN
 
-Standard_Boolean gp_Ax1::IsCoaxial(const gp_Ax1&       Other,
-                                   const Standard_Real AngularTolerance,
+Standard_Boolean gp_Ax1::IsCoaxial(const gp_Ax1& Other, const Standard_Real AngularTolerance,
                                    const Standard_Real LinearTolerance) const
 {
   // Distance of this location from the other line, then of the other location from this line.
@@ -25,8 +24,8 @@ Standard_Boolean gp_Ax1::IsCoaxial(const gp_Ax1&       Other,
   aFromThis.Cross(vdir.XYZ());
   const Standard_Real aDistToThis = aFromThis.Modulus();
 
-  return vdir.IsEqual(Other.vdir, AngularTolerance) && aDistToOther <= LinearTolerance
-         && aDistToThis <= LinearTolerance;
+  return vdir.IsEqual(Other.vdir, AngularTolerance) && aDistToOther <= LinearTolerance &&
+         aDistToThis <= LinearTolerance;
 }
 
 void gp_Ax1::Mirror(const gp_Pnt& P)
@@ -71,7 +70,7 @@ gp_Ax1 gp_Ax1::Mirrored(const gp_Ax2& A2) const
 
 void gp_Ax1::DumpJson(Standard_OStream& theOStream, Standard_Integer) const
 {
-  const Standard_Real aLocation[3]  = {loc.X(), loc.Y(), loc.Z()};
+  const Standard_Real aLocation[3] = {loc.X(), loc.Y(), loc.Z()};
   const Standard_Real aDirection[3] = {vdir.X(), vdir.Y(), vdir.Z()};
   TKMathLite_Json::DumpRealValues(theOStream, "Location", aLocation, 3);
   TKMathLite_Json::DumpRealValues(theOStream, "Direction", aDirection, 3);
@@ -80,18 +79,18 @@ void gp_Ax1::DumpJson(Standard_OStream& theOStream, Standard_Integer) const
 Standard_Boolean gp_Ax1::InitFromJson(const Standard_SStream& theSStream, Standard_Integer& theStreamPos)
 {
   const std::string aText = TKMathLite_Json::Text(theSStream);
-  Standard_Integer  aPos  = theStreamPos;
+  Standard_Integer aPos = theStreamPos;
 
   // The location is written straight into the point, value by value.
-  if (!TKMathLite_Json::ProcessStreamName(aText, "Location", aPos)
-      || !TKMathLite_Json::InitRealValues(aText, aPos, 3, loc.ChangeCoord().ChangeData()))
+  if (!TKMathLite_Json::ProcessStreamName(aText, "Location", aPos) ||
+      !TKMathLite_Json::InitRealValues(aText, aPos, 3, loc.ChangeCoord().ChangeData()))
   {
     return Standard_False;
   }
 
   gp_XYZ aDirection;
-  if (!TKMathLite_Json::ProcessStreamName(aText, "Direction", aPos)
-      || !TKMathLite_Json::InitRealValues(aText, aPos, 3, aDirection.ChangeData()))
+  if (!TKMathLite_Json::ProcessStreamName(aText, "Direction", aPos) ||
+      !TKMathLite_Json::InitRealValues(aText, aPos, 3, aDirection.ChangeData()))
   {
     return Standard_False;
   }

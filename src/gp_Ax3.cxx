@@ -11,8 +11,7 @@
 
 TKMATHLITE_NS_BEGIN
 
-TKMATHLITE_FLATTEN gp_Ax3::gp_Ax3(const gp_Pnt& theP, const gp_Dir& theV)
-    : axis(theP, theV)
+TKMATHLITE_FLATTEN gp_Ax3::gp_Ax3(const gp_Pnt& theP, const gp_Dir& theV) : axis(theP, theV)
 {
   // Unlike gp_Ax2(P, V), X is kept as chosen, without a projection through theV. Computed on locals and
   // written once: reading back the fields just written stalls on store forwarding.

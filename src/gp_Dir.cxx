@@ -22,10 +22,7 @@ namespace
 const Standard_Real kAcosLimit = 0.70710678118655;
 
 //! True when acos(theCos) is accurate enough to be the angle (the cosine is away from +-1).
-bool isAcosAccurate(const Standard_Real theCos)
-{
-  return -kAcosLimit < theCos && theCos < kAcosLimit;
-}
+bool isAcosAccurate(const Standard_Real theCos) { return -kAcosLimit < theCos && theCos < kAcosLimit; }
 
 //! The angle in [0, pi] whose sine is theSin, on the side of pi/2 given by the sign of theCos;
 //! a NaN cosine counts as non-negative.
@@ -111,30 +108,30 @@ void gp_Dir::Transform(const gp_Trsf& theT)
 {
   switch (theT.Form())
   {
-    case gp_Identity:
-    case gp_Translation:
-      break;
-    case gp_PntMirror:
-      myXYZ.Reverse();
-      break;
-    case gp_Scale:
-      if (theT.ScaleFactor() < 0.0)
-      {
-        myXYZ.Reverse();
-      }
-      break;
-    default:
+  case gp_Identity:
+  case gp_Translation:
+    break;
+  case gp_PntMirror:
+    myXYZ.Reverse();
+    break;
+  case gp_Scale:
+    if (theT.ScaleFactor() < 0.0)
     {
-      myXYZ.Multiply(theT.HVectorialPart());
-      // No check: a degenerate matrix gives NaN coordinates, as in the reference.
-      const Standard_Real aLength = myXYZ.Modulus();
-      myXYZ.Divide(aLength);
-      if (theT.ScaleFactor() < 0.0)
-      {
-        myXYZ.Reverse();
-      }
-      break;
+      myXYZ.Reverse();
     }
+    break;
+  default:
+  {
+    myXYZ.Multiply(theT.HVectorialPart());
+    // No check: a degenerate matrix gives NaN coordinates, as in the reference.
+    const Standard_Real aLength = myXYZ.Modulus();
+    myXYZ.Divide(aLength);
+    if (theT.ScaleFactor() < 0.0)
+    {
+      myXYZ.Reverse();
+    }
+    break;
+  }
   }
 }
 

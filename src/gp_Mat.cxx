@@ -189,10 +189,7 @@ gp_XYZ gp_Mat::Column(const Standard_Integer theCol) const
   return gp_XYZ(myMat[0][aCol], myMat[1][aCol], myMat[2][aCol]);
 }
 
-gp_XYZ gp_Mat::Diagonal() const
-{
-  return gp_XYZ(myMat[0][0], myMat[1][1], myMat[2][2]);
-}
+gp_XYZ gp_Mat::Diagonal() const { return gp_XYZ(myMat[0][0], myMat[1][1], myMat[2][2]); }
 
 gp_XYZ gp_Mat::Row(const Standard_Integer theRow) const
 {
@@ -200,18 +197,15 @@ gp_XYZ gp_Mat::Row(const Standard_Integer theRow) const
   return gp_XYZ(myMat[aRow][0], myMat[aRow][1], myMat[aRow][2]);
 }
 
-void gp_Mat::Invert()
-{
-  invertEntries(myMat, myMat);
-}
+void gp_Mat::Invert() { invertEntries(myMat, myMat); }
 
 gp_Mat gp_Mat::Inverted() const
 {
   // Straight into the result: no copy of this inverted in place, no null matrix written first.
   Standard_Real anInv[3][3];
   invertEntries(myMat, anInv);
-  return gp_Mat(anInv[0][0], anInv[0][1], anInv[0][2], anInv[1][0], anInv[1][1], anInv[1][2], anInv[2][0],
-                anInv[2][1], anInv[2][2]);
+  return gp_Mat(anInv[0][0], anInv[0][1], anInv[0][2], anInv[1][0], anInv[1][1], anInv[1][2], anInv[2][0], anInv[2][1],
+                anInv[2][2]);
 }
 
 // Kept out of line: inlined, the caller's own copy of the matrix joins the running square and the

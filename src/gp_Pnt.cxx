@@ -61,22 +61,22 @@ void gp_Pnt::Transform(const gp_Trsf& theT)
   gp_XYZ aCoord = myXYZ;
   switch (theT.Form())
   {
-    case gp_Identity:
-      return;
-    case gp_Translation:
-      aCoord.Add(theT.TranslationPart());
-      break;
-    case gp_Scale:
-      aCoord.Multiply(theT.ScaleFactor());
-      aCoord.Add(theT.TranslationPart());
-      break;
-    case gp_PntMirror:
-      aCoord.Reverse();
-      aCoord.Add(theT.TranslationPart());
-      break;
-    default:
-      theT.Transforms(aCoord);
-      break;
+  case gp_Identity:
+    return;
+  case gp_Translation:
+    aCoord.Add(theT.TranslationPart());
+    break;
+  case gp_Scale:
+    aCoord.Multiply(theT.ScaleFactor());
+    aCoord.Add(theT.TranslationPart());
+    break;
+  case gp_PntMirror:
+    aCoord.Reverse();
+    aCoord.Add(theT.TranslationPart());
+    break;
+  default:
+    theT.Transforms(aCoord);
+    break;
   }
   myXYZ = aCoord;
 }

@@ -21,20 +21,16 @@ const double kGimbalEps = 16.0 * DBL_EPSILON;
 //! axes, derived from aI and the parity.
 struct EulerScheme
 {
-  int  aI;
-  int  aJ;
-  int  aK;
+  int aI;
+  int aJ;
+  int aK;
   bool isOdd;
   bool isTwoAxes;
   bool isExtrinsic;
 
   EulerScheme(const int theFirst, const bool theOdd, const bool theTwoAxes, const bool theExtrinsic)
-  : aI(theFirst),
-    aJ(1 + (theFirst + (theOdd ? 1 : 0)) % 3),
-    aK(1 + (theFirst + (theOdd ? 0 : 1)) % 3),
-    isOdd(theOdd),
-    isTwoAxes(theTwoAxes),
-    isExtrinsic(theExtrinsic)
+      : aI(theFirst), aJ(1 + (theFirst + (theOdd ? 1 : 0)) % 3), aK(1 + (theFirst + (theOdd ? 0 : 1)) % 3),
+        isOdd(theOdd), isTwoAxes(theTwoAxes), isExtrinsic(theExtrinsic)
   {
   }
 };
@@ -44,37 +40,61 @@ EulerScheme schemeOf(const gp_EulerSequence theOrder)
 {
   switch (theOrder)
   {
-    case gp_Extrinsic_XYZ: return EulerScheme(1, false, false, true);
-    case gp_Extrinsic_XZY: return EulerScheme(1, true, false, true);
-    case gp_Extrinsic_YZX: return EulerScheme(2, false, false, true);
-    case gp_Extrinsic_YXZ: return EulerScheme(2, true, false, true);
-    case gp_Extrinsic_ZXY: return EulerScheme(3, false, false, true);
-    case gp_Extrinsic_ZYX: return EulerScheme(3, true, false, true);
+  case gp_Extrinsic_XYZ:
+    return EulerScheme(1, false, false, true);
+  case gp_Extrinsic_XZY:
+    return EulerScheme(1, true, false, true);
+  case gp_Extrinsic_YZX:
+    return EulerScheme(2, false, false, true);
+  case gp_Extrinsic_YXZ:
+    return EulerScheme(2, true, false, true);
+  case gp_Extrinsic_ZXY:
+    return EulerScheme(3, false, false, true);
+  case gp_Extrinsic_ZYX:
+    return EulerScheme(3, true, false, true);
 
-    case gp_Intrinsic_XYZ: return EulerScheme(3, true, false, false);
-    case gp_Intrinsic_XZY: return EulerScheme(2, false, false, false);
-    case gp_Intrinsic_YZX: return EulerScheme(1, true, false, false);
-    case gp_Intrinsic_YXZ: return EulerScheme(3, false, false, false);
-    case gp_Intrinsic_ZXY: return EulerScheme(2, true, false, false);
-    case gp_YawPitchRoll:
-    case gp_Intrinsic_ZYX: return EulerScheme(1, false, false, false);
+  case gp_Intrinsic_XYZ:
+    return EulerScheme(3, true, false, false);
+  case gp_Intrinsic_XZY:
+    return EulerScheme(2, false, false, false);
+  case gp_Intrinsic_YZX:
+    return EulerScheme(1, true, false, false);
+  case gp_Intrinsic_YXZ:
+    return EulerScheme(3, false, false, false);
+  case gp_Intrinsic_ZXY:
+    return EulerScheme(2, true, false, false);
+  case gp_YawPitchRoll:
+  case gp_Intrinsic_ZYX:
+    return EulerScheme(1, false, false, false);
 
-    case gp_Extrinsic_XYX: return EulerScheme(1, false, true, true);
-    case gp_Extrinsic_XZX: return EulerScheme(1, true, true, true);
-    case gp_Extrinsic_YZY: return EulerScheme(2, false, true, true);
-    case gp_Extrinsic_YXY: return EulerScheme(2, true, true, true);
-    case gp_Extrinsic_ZXZ: return EulerScheme(3, false, true, true);
-    case gp_Extrinsic_ZYZ: return EulerScheme(3, true, true, true);
+  case gp_Extrinsic_XYX:
+    return EulerScheme(1, false, true, true);
+  case gp_Extrinsic_XZX:
+    return EulerScheme(1, true, true, true);
+  case gp_Extrinsic_YZY:
+    return EulerScheme(2, false, true, true);
+  case gp_Extrinsic_YXY:
+    return EulerScheme(2, true, true, true);
+  case gp_Extrinsic_ZXZ:
+    return EulerScheme(3, false, true, true);
+  case gp_Extrinsic_ZYZ:
+    return EulerScheme(3, true, true, true);
 
-    case gp_Intrinsic_XYX: return EulerScheme(1, false, true, false);
-    case gp_Intrinsic_XZX: return EulerScheme(1, true, true, false);
-    case gp_Intrinsic_YZY: return EulerScheme(2, false, true, false);
-    case gp_Intrinsic_YXY: return EulerScheme(2, true, true, false);
-    case gp_Intrinsic_ZYZ: return EulerScheme(3, true, true, false);
+  case gp_Intrinsic_XYX:
+    return EulerScheme(1, false, true, false);
+  case gp_Intrinsic_XZX:
+    return EulerScheme(1, true, true, false);
+  case gp_Intrinsic_YZY:
+    return EulerScheme(2, false, true, false);
+  case gp_Intrinsic_YXY:
+    return EulerScheme(2, true, true, false);
+  case gp_Intrinsic_ZYZ:
+    return EulerScheme(3, true, true, false);
 
-    case gp_EulerAngles:
-    case gp_Intrinsic_ZXZ:
-    default: return EulerScheme(3, false, true, false);
+  case gp_EulerAngles:
+  case gp_Intrinsic_ZXZ:
+  default:
+    return EulerScheme(3, false, true, false);
   }
 }
 
@@ -115,8 +135,7 @@ inline void rotationEntries(const Standard_Real theX, const Standard_Real theY, 
 //! the new norm; then every component times 1 / norm. The callers write their object once at the end,
 //! instead of storing the components and reading them straight back, which the processor cannot
 //! forward to its wider loads (a stall).
-inline void normalizeComponents(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ,
-                                Standard_Real& theW)
+inline void normalizeComponents(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ, Standard_Real& theW)
 {
   Standard_Real aNorm = Sqrt(theX * theX + theY * theY + theZ * theZ + theW * theW);
   if (aNorm < gp::Resolution())
@@ -153,8 +172,8 @@ Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Rea
 //! vectors), theOppositeAxis(fx, fy, fz, x, y, z) replaces the vector part by an axis orthogonal to from;
 //! the result is normalized once more. The components stay in locals until the one write at the end.
 template <typename TheOppositeAxis>
-TKMATHLITE_ALWAYS_INLINE void setRotationBetween(gp_Quaternion& theQ, const gp_Vec& theVecFrom,
-                                                 const gp_Vec& theVecTo, const TheOppositeAxis& theOppositeAxis)
+TKMATHLITE_ALWAYS_INLINE void setRotationBetween(gp_Quaternion& theQ, const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
+                                                 const TheOppositeAxis& theOppositeAxis)
 {
   const Standard_Real aFx = theVecFrom.X();
   const Standard_Real aFy = theVecFrom.Y();
@@ -184,15 +203,16 @@ Standard_Boolean gp_Quaternion::IsEqual(const gp_Quaternion& theOther) const
     return Standard_True;
   }
   const Standard_Real aTol = gp::Resolution();
-  return Abs(myX - theOther.myX) <= aTol && Abs(myY - theOther.myY) <= aTol
-      && Abs(myZ - theOther.myZ) <= aTol && Abs(myW - theOther.myW) <= aTol;
+  return Abs(myX - theOther.myX) <= aTol && Abs(myY - theOther.myY) <= aTol && Abs(myZ - theOther.myZ) <= aTol &&
+         Abs(myW - theOther.myW) <= aTol;
 }
 
 void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo)
 {
   setRotationBetween(*this, theVecFrom, theVecTo,
                      [](const Standard_Real theFx, const Standard_Real theFy, const Standard_Real theFz,
-                        Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ) {
+                        Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ)
+                     {
                        // Any axis orthogonal to theVecFrom will do; pick the better conditioned one.
                        if (theFz * theFz > theFx * theFx)
                        {
@@ -209,13 +229,12 @@ void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo
                      });
 }
 
-void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo,
-                                const gp_Vec& theHelpCrossVec)
+void gp_Quaternion::SetRotation(const gp_Vec& theVecFrom, const gp_Vec& theVecTo, const gp_Vec& theHelpCrossVec)
 {
   setRotationBetween(*this, theVecFrom, theVecTo,
-                     [&theHelpCrossVec](const Standard_Real theFx, const Standard_Real theFy,
-                                        const Standard_Real theFz, Standard_Real& theX, Standard_Real& theY,
-                                        Standard_Real& theZ) {
+                     [&theHelpCrossVec](const Standard_Real theFx, const Standard_Real theFy, const Standard_Real theFz,
+                                        Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ)
+                     {
                        // The caller's helper fixes the plane of the half turn (from x help).
                        const Standard_Real aHx = theHelpCrossVec.X();
                        const Standard_Real aHy = theHelpCrossVec.Y();
@@ -355,8 +374,8 @@ void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standa
   Set(aComp[1], aComp[2], aComp[3], aComp[0]);
 }
 
-void gp_Quaternion::GetEulerAngles(const gp_EulerSequence theOrder, Standard_Real& theAlpha,
-                                   Standard_Real& theBeta, Standard_Real& theGamma) const
+void gp_Quaternion::GetEulerAngles(const gp_EulerSequence theOrder, Standard_Real& theAlpha, Standard_Real& theBeta,
+                                   Standard_Real& theGamma) const
 {
   // The entries go into a plain array: the axis numbers below are always 1..3, no index check needed.
   Standard_Real aM[3][3];

@@ -17,61 +17,57 @@ TKMATHLITE_NS_BEGIN
 
 namespace
 {
-  //! Throws when the scale factor theS cannot be inverted (or is a null scale): the map would collapse.
-  void checkScaleNotNull(const Standard_Real theS, const char* theWhere)
+//! Throws when the scale factor theS cannot be inverted (or is a null scale): the map would collapse.
+void checkScaleNotNull(const Standard_Real theS, const char* theWhere)
+{
+  if (std::fabs(theS) <= gp::Resolution())
   {
-    if (std::fabs(theS) <= gp::Resolution())
-    {
-      throw Standard_ConstructionError(theWhere);
-    }
+    throw Standard_ConstructionError(theWhere);
   }
+}
 
-  //! True for the forms whose matrix is a general rotation: compound, rotation, axis and plane mirrors
-  //! (tested in this order).
-  constexpr bool isRotationLike(const gp_TrsfForm theForm)
-  {
-    return theForm == gp_CompoundTrsf || theForm == gp_Rotation || theForm == gp_Ax1Mirror
-        || theForm == gp_Ax2Mirror;
-  }
+//! True for the forms whose matrix is a general rotation: compound, rotation, axis and plane mirrors
+//! (tested in this order).
+constexpr bool isRotationLike(const gp_TrsfForm theForm)
+{
+  return theForm == gp_CompoundTrsf || theForm == gp_Rotation || theForm == gp_Ax1Mirror || theForm == gp_Ax2Mirror;
+}
 
-  //! True for the forms whose matrix is the identity with a non-unit scale: scale, then point mirror.
-  constexpr bool isHomothety(const gp_TrsfForm theForm)
-  {
-    return theForm == gp_Scale || theForm == gp_PntMirror;
-  }
+//! True for the forms whose matrix is the identity with a non-unit scale: scale, then point mirror.
+constexpr bool isHomothety(const gp_TrsfForm theForm) { return theForm == gp_Scale || theForm == gp_PntMirror; }
 
-  //! The same set as isHomothety, tested point mirror first.
-  constexpr bool isHomothetyMirrorFirst(const gp_TrsfForm theForm)
-  {
-    return theForm == gp_PntMirror || theForm == gp_Scale;
-  }
+//! The same set as isHomothety, tested point mirror first.
+constexpr bool isHomothetyMirrorFirst(const gp_TrsfForm theForm)
+{
+  return theForm == gp_PntMirror || theForm == gp_Scale;
+}
 
-  //! The branches of Multiply and PreMultiply, one per rule on the pair of forms. Several rules can
-  //! match one pair, so the order in which productBranch tries them is part of the definition; both
-  //! members follow this one order.
-  enum ProductBranch
-  {
-    kKeepThis,  //!< the other is the identity
-    kCopyOther, //!< this is the identity
-    kRotationRotation,
-    kTranslationTranslation,
-    kScaleScale,
-    kPntMirrorPntMirror,
-    kAx1MirrorAx1Mirror,
-    kRotationLikeTranslation,
-    kHomothetyTranslation,
-    kTranslationRotationLike,
-    kTranslationHomothety,
-    kHomothetyHomothety,
-    kRotationLikeHomothety,
-    kHomothetyRotationLike,
-    kGeneral
-  };
+//! The branches of Multiply and PreMultiply, one per rule on the pair of forms. Several rules can
+//! match one pair, so the order in which productBranch tries them is part of the definition; both
+//! members follow this one order.
+enum ProductBranch
+{
+  kKeepThis,  //!< the other is the identity
+  kCopyOther, //!< this is the identity
+  kRotationRotation,
+  kTranslationTranslation,
+  kScaleScale,
+  kPntMirrorPntMirror,
+  kAx1MirrorAx1Mirror,
+  kRotationLikeTranslation,
+  kHomothetyTranslation,
+  kTranslationRotationLike,
+  kTranslationHomothety,
+  kHomothetyHomothety,
+  kRotationLikeHomothety,
+  kHomothetyRotationLike,
+  kGeneral
+};
 
-  //! The branch for this form theMine and the other's form theTheirs, the rules tried in order.
-  constexpr ProductBranch productBranch(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
-  {
-    return theTheirs == gp_Identity                                               ? kKeepThis
+//! The branch for this form theMine and the other's form theTheirs, the rules tried in order.
+constexpr ProductBranch productBranch(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
+{
+  return theTheirs == gp_Identity                                                 ? kKeepThis
          : theMine == gp_Identity                                                 ? kCopyOther
          : (theMine == gp_Rotation && theTheirs == gp_Rotation)                   ? kRotationRotation
          : (theMine == gp_Translation && theTheirs == gp_Translation)             ? kTranslationTranslation
@@ -86,109 +82,107 @@ namespace
          : (isRotationLike(theMine) && isHomothety(theTheirs))                    ? kRotationLikeHomothety
          : (isRotationLike(theTheirs) && isHomothety(theMine))                    ? kHomothetyRotationLike
                                                                                   : kGeneral;
-  }
+}
 
-  //! Number of named forms, gp_Identity .. gp_Other.
-  constexpr int kFormCount = 9;
+//! Number of named forms, gp_Identity .. gp_Other.
+constexpr int kFormCount = 9;
 
-  //! productBranch of every pair of named forms, worked out at compile time: one load instead of up
-  //! to twenty comparisons on the hot path.
-  struct ProductBranchTable
+//! productBranch of every pair of named forms, worked out at compile time: one load instead of up
+//! to twenty comparisons on the hot path.
+struct ProductBranchTable
+{
+  ProductBranch at[kFormCount][kFormCount];
+};
+
+constexpr ProductBranchTable makeProductBranchTable()
+{
+  ProductBranchTable aTable{};
+  for (int aMine = 0; aMine < kFormCount; ++aMine)
   {
-    ProductBranch at[kFormCount][kFormCount];
-  };
-
-  constexpr ProductBranchTable makeProductBranchTable()
-  {
-    ProductBranchTable aTable{};
-    for (int aMine = 0; aMine < kFormCount; ++aMine)
+    for (int aTheirs = 0; aTheirs < kFormCount; ++aTheirs)
     {
-      for (int aTheirs = 0; aTheirs < kFormCount; ++aTheirs)
-      {
-        aTable.at[aMine][aTheirs] =
-          productBranch(static_cast<gp_TrsfForm>(aMine), static_cast<gp_TrsfForm>(aTheirs));
-      }
-    }
-    return aTable;
-  }
-
-  constexpr ProductBranchTable kProductBranches = makeProductBranchTable();
-
-  //! The branch of any pair of forms: from the table, or by the rules for a value outside the enumeration.
-  inline ProductBranch productBranchOf(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
-  {
-    const int aMine = static_cast<int>(theMine);
-    const int aTheirs = static_cast<int>(theTheirs);
-    if (aMine >= 0 && aMine < kFormCount && aTheirs >= 0 && aTheirs < kFormCount)
-    {
-      return kProductBranches.at[aMine][aTheirs];
-    }
-    return productBranch(theMine, theTheirs);
-  }
-
-  //! theLeft * theRight into theProd, entry (i, j) = l(i,0) r(0,j) + l(i,1) r(1,j) + l(i,2) r(2,j) as
-  //! gp_Mat::Multiply sums it. All nine products are formed before theProd is written, so theProd may
-  //! be either operand. Forced inline: the callers keep their matrices in registers, and a
-  //! link-time-optimised program can run out of inlining budget before it reaches this (the
-  //! benchmark binary does), which leaves a call with both matrices passed through memory.
-  //! The compiler reads theRight in pairs of neighbouring entries, some of them straddling 16-byte
-  //! boundaries of the object. When theRight belongs to an object the caller has just copied (in
-  //! 16-byte pieces), such a load waits until both pieces are written (a store-forwarding stall); so
-  //! callers pass a local copy of such a matrix, which is read in the object's own 16-byte pieces.
-  TKMATHLITE_ALWAYS_INLINE void multiplyEntries(const Standard_Real theLeft[3][3],
-                                                const Standard_Real theRight[3][3], Standard_Real theProd[3][3])
-  {
-    Standard_Real aProd[3][3];
-    for (int aRow = 0; aRow < 3; ++aRow)
-    {
-      for (int aCol = 0; aCol < 3; ++aCol)
-      {
-        aProd[aRow][aCol] = theLeft[aRow][0] * theRight[0][aCol] + theLeft[aRow][1] * theRight[1][aCol]
-                          + theLeft[aRow][2] * theRight[2][aCol];
-      }
-    }
-    for (int aRow = 0; aRow < 3; ++aRow)
-    {
-      for (int aCol = 0; aCol < 3; ++aCol)
-      {
-        theProd[aRow][aCol] = aProd[aRow][aCol];
-      }
+      aTable.at[aMine][aTheirs] = productBranch(static_cast<gp_TrsfForm>(aMine), static_cast<gp_TrsfForm>(aTheirs));
     }
   }
+  return aTable;
+}
 
-  //! theMatrix * theXYZ, row i = m(i,0) x + m(i,1) y + m(i,2) z as gp_XYZ::Multiplied(gp_Mat); forced
-  //! inline for the same reason as multiplyEntries.
-  TKMATHLITE_ALWAYS_INLINE gp_XYZ matrixTimes(const Standard_Real theMatrix[3][3], const gp_XYZ& theXYZ)
+constexpr ProductBranchTable kProductBranches = makeProductBranchTable();
+
+//! The branch of any pair of forms: from the table, or by the rules for a value outside the enumeration.
+inline ProductBranch productBranchOf(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
+{
+  const int aMine = static_cast<int>(theMine);
+  const int aTheirs = static_cast<int>(theTheirs);
+  if (aMine >= 0 && aMine < kFormCount && aTheirs >= 0 && aTheirs < kFormCount)
   {
-    const Standard_Real aX = theXYZ.X();
-    const Standard_Real aY = theXYZ.Y();
-    const Standard_Real aZ = theXYZ.Z();
-    return gp_XYZ(theMatrix[0][0] * aX + theMatrix[0][1] * aY + theMatrix[0][2] * aZ,
-                  theMatrix[1][0] * aX + theMatrix[1][1] * aY + theMatrix[1][2] * aZ,
-                  theMatrix[2][0] * aX + theMatrix[2][1] * aY + theMatrix[2][2] * aZ);
+    return kProductBranches.at[aMine][aTheirs];
   }
+  return productBranch(theMine, theTheirs);
+}
 
-  //! The matrix with rows (theRow1, theRow2, theRow3), as gp_Mat::SetRows fills it; made here in
-  //! registers, where a call would store it for the caller to read straight back.
-  TKMATHLITE_ALWAYS_INLINE gp_Mat matrixOfRows(const gp_XYZ& theRow1, const gp_XYZ& theRow2,
-                                               const gp_XYZ& theRow3)
+//! theLeft * theRight into theProd, entry (i, j) = l(i,0) r(0,j) + l(i,1) r(1,j) + l(i,2) r(2,j) as
+//! gp_Mat::Multiply sums it. All nine products are formed before theProd is written, so theProd may
+//! be either operand. Forced inline: the callers keep their matrices in registers, and a
+//! link-time-optimised program can run out of inlining budget before it reaches this (the
+//! benchmark binary does), which leaves a call with both matrices passed through memory.
+//! The compiler reads theRight in pairs of neighbouring entries, some of them straddling 16-byte
+//! boundaries of the object. When theRight belongs to an object the caller has just copied (in
+//! 16-byte pieces), such a load waits until both pieces are written (a store-forwarding stall); so
+//! callers pass a local copy of such a matrix, which is read in the object's own 16-byte pieces.
+TKMATHLITE_ALWAYS_INLINE void multiplyEntries(const Standard_Real theLeft[3][3], const Standard_Real theRight[3][3],
+                                              Standard_Real theProd[3][3])
+{
+  Standard_Real aProd[3][3];
+  for (int aRow = 0; aRow < 3; ++aRow)
   {
-    return gp_Mat(theRow1.X(), theRow1.Y(), theRow1.Z(), theRow2.X(), theRow2.Y(), theRow2.Z(), theRow3.X(),
-                  theRow3.Y(), theRow3.Z());
+    for (int aCol = 0; aCol < 3; ++aCol)
+    {
+      aProd[aRow][aCol] = theLeft[aRow][0] * theRight[0][aCol] + theLeft[aRow][1] * theRight[1][aCol] +
+                          theLeft[aRow][2] * theRight[2][aCol];
+    }
   }
-
-  //! Gram-Schmidt on three vectors in place: theA, then theB against theA, then theC against both.
-  void orthonormalise(gp_XYZ& theA, gp_XYZ& theB, gp_XYZ& theC)
+  for (int aRow = 0; aRow < 3; ++aRow)
   {
-    theA.Normalize();
-    theB.Subtract(theA.Multiplied(theB.Dot(theA)));
-    theB.Normalize();
-    const gp_XYZ aAlongA = theA.Multiplied(theC.Dot(theA));
-    const gp_XYZ aAlongB = theB.Multiplied(theC.Dot(theB));
-    theC.Subtract(aAlongA.Added(aAlongB));
-    theC.Normalize();
+    for (int aCol = 0; aCol < 3; ++aCol)
+    {
+      theProd[aRow][aCol] = aProd[aRow][aCol];
+    }
   }
 }
+
+//! theMatrix * theXYZ, row i = m(i,0) x + m(i,1) y + m(i,2) z as gp_XYZ::Multiplied(gp_Mat); forced
+//! inline for the same reason as multiplyEntries.
+TKMATHLITE_ALWAYS_INLINE gp_XYZ matrixTimes(const Standard_Real theMatrix[3][3], const gp_XYZ& theXYZ)
+{
+  const Standard_Real aX = theXYZ.X();
+  const Standard_Real aY = theXYZ.Y();
+  const Standard_Real aZ = theXYZ.Z();
+  return gp_XYZ(theMatrix[0][0] * aX + theMatrix[0][1] * aY + theMatrix[0][2] * aZ,
+                theMatrix[1][0] * aX + theMatrix[1][1] * aY + theMatrix[1][2] * aZ,
+                theMatrix[2][0] * aX + theMatrix[2][1] * aY + theMatrix[2][2] * aZ);
+}
+
+//! The matrix with rows (theRow1, theRow2, theRow3), as gp_Mat::SetRows fills it; made here in
+//! registers, where a call would store it for the caller to read straight back.
+TKMATHLITE_ALWAYS_INLINE gp_Mat matrixOfRows(const gp_XYZ& theRow1, const gp_XYZ& theRow2, const gp_XYZ& theRow3)
+{
+  return gp_Mat(theRow1.X(), theRow1.Y(), theRow1.Z(), theRow2.X(), theRow2.Y(), theRow2.Z(), theRow3.X(), theRow3.Y(),
+                theRow3.Z());
+}
+
+//! Gram-Schmidt on three vectors in place: theA, then theB against theA, then theC against both.
+void orthonormalise(gp_XYZ& theA, gp_XYZ& theB, gp_XYZ& theC)
+{
+  theA.Normalize();
+  theB.Subtract(theA.Multiplied(theB.Dot(theA)));
+  theB.Normalize();
+  const gp_XYZ aAlongA = theA.Multiplied(theC.Dot(theA));
+  const gp_XYZ aAlongB = theB.Multiplied(theC.Dot(theB));
+  theC.Subtract(aAlongA.Added(aAlongB));
+  theC.Normalize();
+}
+} // namespace
 
 void gp_Trsf::SetMirror(const gp_Ax1& theA1)
 {
@@ -215,10 +209,9 @@ void gp_Trsf::SetMirror(const gp_Ax1& theA1)
   // The translation (I - 2 d d^T) p + p; the matrix stored is the negated one.
   myForm = gp_Ax1Mirror;
   myScale = 1.0;
-  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx,
-                 aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
+  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx, aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
                  aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
-  Standard_Real (*aM)[3] = myMatrix.myMat;
+  Standard_Real(*aM)[3] = myMatrix.myMat;
   aM[0][0] = -aM00;
   aM[0][1] = -aM01;
   aM[0][2] = -aM02;
@@ -252,10 +245,9 @@ void gp_Trsf::SetMirror(const gp_Ax2& theA2)
 
   myForm = gp_Ax2Mirror;
   myScale = -1.0;
-  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx,
-                 aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
+  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx, aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
                  aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
-  Standard_Real (*aM)[3] = myMatrix.myMat;
+  Standard_Real(*aM)[3] = myMatrix.myMat;
   aM[0][0] = aM00;
   aM[0][1] = aM01;
   aM[0][2] = aM02;
@@ -301,32 +293,32 @@ void gp_Trsf::SetRotationPart(const gp_Quaternion& theR)
 
   switch (myForm)
   {
-    case gp_Identity:
-      if (hasRotation)
-      {
-        myForm = gp_Rotation;
-      }
-      break;
-    case gp_Rotation:
-      if (!hasRotation)
-      {
-        myForm = gp_Identity;
-      }
-      break;
-    case gp_Translation:
-    case gp_PntMirror:
-    case gp_Ax1Mirror:
-    case gp_Ax2Mirror:
-    case gp_Scale:
-    case gp_CompoundTrsf:
-    case gp_Other:
-      if (hasRotation)
-      {
-        myForm = gp_CompoundTrsf;
-      }
-      break;
-    default:
-      break;
+  case gp_Identity:
+    if (hasRotation)
+    {
+      myForm = gp_Rotation;
+    }
+    break;
+  case gp_Rotation:
+    if (!hasRotation)
+    {
+      myForm = gp_Identity;
+    }
+    break;
+  case gp_Translation:
+  case gp_PntMirror:
+  case gp_Ax1Mirror:
+  case gp_Ax2Mirror:
+  case gp_Scale:
+  case gp_CompoundTrsf:
+  case gp_Other:
+    if (hasRotation)
+    {
+      myForm = gp_CompoundTrsf;
+    }
+    break;
+  default:
+    break;
   }
 }
 
@@ -344,16 +336,16 @@ void gp_Trsf::SetTransformation(const gp_Ax3& theFromSystem1, const gp_Ax3& theT
 {
   // The steps of SetRows, Multiply, Reverse, Add and Multiply(gp_Mat) on locals; each field is
   // written once, none is stored and read straight back.
-  const gp_Mat aToRows = matrixOfRows(theToSystem2.XDirection().XYZ(), theToSystem2.YDirection().XYZ(),
-                                      theToSystem2.Direction().XYZ());
+  const gp_Mat aToRows =
+      matrixOfRows(theToSystem2.XDirection().XYZ(), theToSystem2.YDirection().XYZ(), theToSystem2.Direction().XYZ());
   gp_XYZ aLoc = matrixTimes(aToRows.myMat, theToSystem2.Location().XYZ()).Reversed();
   aLoc.Add(matrixTimes(aToRows.myMat, theFromSystem1.Location().XYZ()));
   // The axes of theFromSystem1 as columns, as the column constructor places them.
   const gp_XYZ& aFromX = theFromSystem1.XDirection().XYZ();
   const gp_XYZ& aFromY = theFromSystem1.YDirection().XYZ();
   const gp_XYZ& aFromZ = theFromSystem1.Direction().XYZ();
-  const gp_Mat aFromAxes(aFromX.X(), aFromY.X(), aFromZ.X(), aFromX.Y(), aFromY.Y(), aFromZ.Y(), aFromX.Z(),
-                         aFromY.Z(), aFromZ.Z());
+  const gp_Mat aFromAxes(aFromX.X(), aFromY.X(), aFromZ.X(), aFromX.Y(), aFromY.Y(), aFromZ.Y(), aFromX.Z(), aFromY.Z(),
+                         aFromZ.Z());
 
   myForm = gp_CompoundTrsf;
   myScale = 1.0;
@@ -410,32 +402,32 @@ void gp_Trsf::SetTranslationPart(const gp_Vec& theV)
 
   switch (myForm)
   {
-    case gp_Identity:
-      if (!isNull)
-      {
-        myForm = gp_Translation;
-      }
-      break;
-    case gp_Translation:
-      if (isNull)
-      {
-        myForm = gp_Identity;
-      }
-      break;
-    case gp_Rotation:
-    case gp_PntMirror:
-    case gp_Ax1Mirror:
-    case gp_Ax2Mirror:
-    case gp_Scale:
-    case gp_CompoundTrsf:
-    case gp_Other:
-      if (!isNull)
-      {
-        myForm = gp_CompoundTrsf;
-      }
-      break;
-    default:
-      break;
+  case gp_Identity:
+    if (!isNull)
+    {
+      myForm = gp_Translation;
+    }
+    break;
+  case gp_Translation:
+    if (isNull)
+    {
+      myForm = gp_Identity;
+    }
+    break;
+  case gp_Rotation:
+  case gp_PntMirror:
+  case gp_Ax1Mirror:
+  case gp_Ax2Mirror:
+  case gp_Scale:
+  case gp_CompoundTrsf:
+  case gp_Other:
+    if (!isNull)
+    {
+      myForm = gp_CompoundTrsf;
+    }
+    break;
+  default:
+    break;
   }
 }
 
@@ -448,47 +440,47 @@ void gp_Trsf::SetScaleFactor(const Standard_Real theS)
 
   switch (myForm)
   {
-    case gp_Identity:
-    case gp_Translation:
-      if (!isUnit)
-      {
-        myForm = gp_Scale;
-      }
-      if (isMinusUnit)
-      {
-        myForm = gp_PntMirror;
-      }
-      break;
-    case gp_Rotation:
-      if (!isUnit)
-      {
-        myForm = gp_CompoundTrsf;
-      }
-      break;
-    case gp_PntMirror:
-    case gp_Ax1Mirror:
-    case gp_Ax2Mirror:
-      if (!isMinusUnit)
-      {
-        myForm = gp_Scale;
-      }
-      if (isUnit)
-      {
-        myForm = gp_Identity;
-      }
-      break;
-    case gp_Scale:
-      if (isUnit)
-      {
-        myForm = gp_Identity;
-      }
-      if (isMinusUnit)
-      {
-        myForm = gp_PntMirror;
-      }
-      break;
-    default:
-      break;
+  case gp_Identity:
+  case gp_Translation:
+    if (!isUnit)
+    {
+      myForm = gp_Scale;
+    }
+    if (isMinusUnit)
+    {
+      myForm = gp_PntMirror;
+    }
+    break;
+  case gp_Rotation:
+    if (!isUnit)
+    {
+      myForm = gp_CompoundTrsf;
+    }
+    break;
+  case gp_PntMirror:
+  case gp_Ax1Mirror:
+  case gp_Ax2Mirror:
+    if (!isMinusUnit)
+    {
+      myForm = gp_Scale;
+    }
+    if (isUnit)
+    {
+      myForm = gp_Identity;
+    }
+    break;
+  case gp_Scale:
+    if (isUnit)
+    {
+      myForm = gp_Identity;
+    }
+    if (isMinusUnit)
+    {
+      myForm = gp_PntMirror;
+    }
+    break;
+  default:
+    break;
   }
 }
 
@@ -543,10 +535,7 @@ void gp_Trsf::Orthogonalize()
   myMatrix = aWork;
 }
 
-gp_Quaternion gp_Trsf::GetRotation() const
-{
-  return gp_Quaternion(myMatrix);
-}
+gp_Quaternion gp_Trsf::GetRotation() const { return gp_Quaternion(myMatrix); }
 
 Standard_Boolean gp_Trsf::GetRotation(gp_XYZ& theAxis, Standard_Real& theAngle) const
 {
@@ -567,9 +556,9 @@ gp_Mat gp_Trsf::VectorialPart() const
   {
     // Only the diagonal is scaled (s * m(i,i)), the other entries are kept. Built straight into the
     // result: three entries stored into a copy would be read back across its wider stores.
-    const Standard_Real (*aM)[3] = myMatrix.myMat;
-    return gp_Mat(myScale * aM[0][0], aM[0][1], aM[0][2], aM[1][0], myScale * aM[1][1], aM[1][2], aM[2][0],
-                  aM[2][1], myScale * aM[2][2]);
+    const Standard_Real(*aM)[3] = myMatrix.myMat;
+    return gp_Mat(myScale * aM[0][0], aM[0][1], aM[0][2], aM[1][0], myScale * aM[1][1], aM[1][2], aM[2][0], aM[2][1],
+                  myScale * aM[2][2]);
   }
   gp_Mat aScaled = myMatrix;
   aScaled.Multiply(myScale);
@@ -599,7 +588,7 @@ void gp_Trsf::Invert()
     const Standard_Real anInvScale = 1.0 / myScale;
     // Transpose, then the translation times the transposed matrix and times -1/s: read once into
     // locals, each field written once.
-    const Standard_Real (*aM)[3] = myMatrix.myMat;
+    const Standard_Real(*aM)[3] = myMatrix.myMat;
     const Standard_Real aM00 = aM[0][0], aM01 = aM[0][1], aM02 = aM[0][2];
     const Standard_Real aM10 = aM[1][0], aM11 = aM[1][1], aM12 = aM[1][2];
     const Standard_Real aM20 = aM[2][0], aM21 = aM[2][1], aM22 = aM[2][2];
@@ -624,134 +613,134 @@ void gp_Trsf::Multiply(const gp_Trsf& theT)
   const gp_TrsfForm aTheirs = theT.myForm;
   switch (productBranchOf(aMine, aTheirs))
   {
-    case kKeepThis:
-      break;
-    case kCopyOther:
-    {
-      myScale = theT.myScale;
-      myLoc = theT.myLoc;
-      myMatrix = theT.myMatrix;
-      myForm = theT.myForm;
-      break;
-    }
-    case kRotationRotation:
-    {
-      if (theT.myLoc.X() != 0.0 || theT.myLoc.Y() != 0.0 || theT.myLoc.Z() != 0.0)
-      {
-        myLoc.Add(matrixTimes(myMatrix.myMat, theT.myLoc));
-      }
-      multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
-      break;
-    }
-    case kTranslationTranslation:
-    {
-      myLoc.Add(theT.myLoc);
-      break;
-    }
-    case kScaleScale:
-    {
-      myLoc.Add(theT.myLoc.Multiplied(myScale));
-      myScale = myScale * theT.myScale;
-      break;
-    }
-    case kPntMirrorPntMirror:
-    {
-      myScale = 1.0;
-      myLoc.Add(theT.myLoc.Reversed());
-      myForm = gp_Translation;
-      break;
-    }
-    case kAx1MirrorAx1Mirror:
+  case kKeepThis:
+    break;
+  case kCopyOther:
+  {
+    myScale = theT.myScale;
+    myLoc = theT.myLoc;
+    myMatrix = theT.myMatrix;
+    myForm = theT.myForm;
+    break;
+  }
+  case kRotationRotation:
+  {
+    if (theT.myLoc.X() != 0.0 || theT.myLoc.Y() != 0.0 || theT.myLoc.Z() != 0.0)
     {
       myLoc.Add(matrixTimes(myMatrix.myMat, theT.myLoc));
-      multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
-      myForm = gp_Rotation;
-      break;
     }
-    case kRotationLikeTranslation:
+    multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
+    break;
+  }
+  case kTranslationTranslation:
+  {
+    myLoc.Add(theT.myLoc);
+    break;
+  }
+  case kScaleScale:
+  {
+    myLoc.Add(theT.myLoc.Multiplied(myScale));
+    myScale = myScale * theT.myScale;
+    break;
+  }
+  case kPntMirrorPntMirror:
+  {
+    myScale = 1.0;
+    myLoc.Add(theT.myLoc.Reversed());
+    myForm = gp_Translation;
+    break;
+  }
+  case kAx1MirrorAx1Mirror:
+  {
+    myLoc.Add(matrixTimes(myMatrix.myMat, theT.myLoc));
+    multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
+    myForm = gp_Rotation;
+    break;
+  }
+  case kRotationLikeTranslation:
+  {
+    gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
+    if (myScale != 1.0)
     {
-      gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
-      if (myScale != 1.0)
-      {
-        aShift.Multiply(myScale);
-      }
-      myLoc.Add(aShift);
-      break;
-    }
-    case kHomothetyTranslation:
-    {
-      gp_XYZ aShift = theT.myLoc;
       aShift.Multiply(myScale);
-      myLoc.Add(aShift);
-      break;
     }
-    case kTranslationRotationLike:
+    myLoc.Add(aShift);
+    break;
+  }
+  case kHomothetyTranslation:
+  {
+    gp_XYZ aShift = theT.myLoc;
+    aShift.Multiply(myScale);
+    myLoc.Add(aShift);
+    break;
+  }
+  case kTranslationRotationLike:
+  {
+    myScale = theT.myScale;
+    myLoc.Add(theT.myLoc);
+    myMatrix = theT.myMatrix;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kTranslationHomothety:
+  {
+    myLoc.Add(theT.myLoc);
+    myScale = theT.myScale;
+    myForm = theT.myForm;
+    break;
+  }
+  case kHomothetyHomothety:
+  {
+    gp_XYZ aShift = theT.myLoc;
+    aShift.Multiply(myScale);
+    myLoc.Add(aShift);
+    myScale = myScale * theT.myScale;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kRotationLikeHomothety:
+  {
+    gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
+    if (myScale == 1.0)
     {
       myScale = theT.myScale;
-      myLoc.Add(theT.myLoc);
-      myMatrix = theT.myMatrix;
-      myForm = gp_CompoundTrsf;
-      break;
     }
-    case kTranslationHomothety:
+    else
     {
-      myLoc.Add(theT.myLoc);
+      aShift.Multiply(myScale);
+      myScale = myScale * theT.myScale;
+    }
+    myLoc.Add(aShift);
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kHomothetyRotationLike:
+  {
+    gp_XYZ aShift = theT.myLoc;
+    aShift.Multiply(myScale);
+    myLoc.Add(aShift);
+    myScale = myScale * theT.myScale;
+    myMatrix = theT.myMatrix;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kGeneral:
+  {
+    gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
+    if (myScale != 1.0)
+    {
+      aShift.Multiply(myScale);
+      myScale = myScale * theT.myScale;
+    }
+    else
+    {
       myScale = theT.myScale;
-      myForm = theT.myForm;
-      break;
     }
-    case kHomothetyHomothety:
-    {
-      gp_XYZ aShift = theT.myLoc;
-      aShift.Multiply(myScale);
-      myLoc.Add(aShift);
-      myScale = myScale * theT.myScale;
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kRotationLikeHomothety:
-    {
-      gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
-      if (myScale == 1.0)
-      {
-        myScale = theT.myScale;
-      }
-      else
-      {
-        aShift.Multiply(myScale);
-        myScale = myScale * theT.myScale;
-      }
-      myLoc.Add(aShift);
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kHomothetyRotationLike:
-    {
-      gp_XYZ aShift = theT.myLoc;
-      aShift.Multiply(myScale);
-      myLoc.Add(aShift);
-      myScale = myScale * theT.myScale;
-      myMatrix = theT.myMatrix;
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kGeneral:
-    {
-      gp_XYZ aShift = matrixTimes(myMatrix.myMat, theT.myLoc);
-      if (myScale != 1.0)
-      {
-        aShift.Multiply(myScale);
-        myScale = myScale * theT.myScale;
-      }
-      else
-      {
-        myScale = theT.myScale;
-      }
-      myLoc.Add(aShift);
-      multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
-      myForm = gp_CompoundTrsf;
-      break;
-    }
+    myLoc.Add(aShift);
+    multiplyEntries(myMatrix.myMat, theT.myMatrix.myMat, myMatrix.myMat);
+    myForm = gp_CompoundTrsf;
+    break;
+  }
   }
 }
 
@@ -762,150 +751,149 @@ void gp_Trsf::PreMultiply(const gp_Trsf& theT)
   // read once this one has become theNewLoc (theNewLoc itself when theT is this object). The form is
   // written last, as in Multiply. This matrix, the right factor, is read through a copy (aMyMatrix):
   // see multiplyEntries.
-  const auto aTheirLocAfter = [this, &theT](const gp_XYZ& theNewLoc) -> gp_XYZ {
-    return &theT == this ? theNewLoc : theT.myLoc;
-  };
+  const auto aTheirLocAfter = [this, &theT](const gp_XYZ& theNewLoc) -> gp_XYZ
+  { return &theT == this ? theNewLoc : theT.myLoc; };
   const gp_TrsfForm aMine = myForm;
   const gp_TrsfForm aTheirs = theT.myForm;
   switch (productBranchOf(aMine, aTheirs))
   {
-    case kKeepThis:
-      break;
-    case kCopyOther:
+  case kKeepThis:
+    break;
+  case kCopyOther:
+  {
+    myScale = theT.myScale;
+    myLoc = theT.myLoc;
+    myMatrix = theT.myMatrix;
+    myForm = theT.myForm;
+    break;
+  }
+  case kRotationRotation:
+  {
+    const gp_Mat aMyMatrix = myMatrix;
+    gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+    aLoc.Add(aTheirLocAfter(aLoc));
+    myLoc = aLoc;
+    multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
+    break;
+  }
+  case kTranslationTranslation:
+  {
+    myLoc.Add(theT.myLoc);
+    break;
+  }
+  case kScaleScale:
+  {
+    gp_XYZ aLoc = myLoc;
+    aLoc.Multiply(theT.myScale);
+    aLoc.Add(aTheirLocAfter(aLoc));
+    myLoc = aLoc;
+    myScale = myScale * theT.myScale;
+    break;
+  }
+  case kPntMirrorPntMirror:
+  {
+    myScale = 1.0;
+    gp_XYZ aLoc = myLoc.Reversed();
+    aLoc.Add(aTheirLocAfter(aLoc));
+    myLoc = aLoc;
+    myForm = gp_Translation;
+    break;
+  }
+  case kAx1MirrorAx1Mirror:
+  {
+    const gp_Mat aMyMatrix = myMatrix;
+    gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+    aLoc.Add(aTheirLocAfter(aLoc));
+    myLoc = aLoc;
+    multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
+    myForm = gp_Rotation;
+    break;
+  }
+  case kRotationLikeTranslation:
+  {
+    myLoc.Add(theT.myLoc);
+    break;
+  }
+  case kHomothetyTranslation:
+  {
+    myLoc.Add(theT.myLoc);
+    break;
+  }
+  case kTranslationRotationLike:
+  {
+    // The forms differ, so theT is not this object: its fields are read in any order.
+    gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+    if (theT.myScale != 1.0)
     {
       myScale = theT.myScale;
-      myLoc = theT.myLoc;
-      myMatrix = theT.myMatrix;
-      myForm = theT.myForm;
-      break;
-    }
-    case kRotationRotation:
-    {
-      const gp_Mat aMyMatrix = myMatrix;
-      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
-      aLoc.Add(aTheirLocAfter(aLoc));
-      myLoc = aLoc;
-      multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
-      break;
-    }
-    case kTranslationTranslation:
-    {
-      myLoc.Add(theT.myLoc);
-      break;
-    }
-    case kScaleScale:
-    {
-      gp_XYZ aLoc = myLoc;
       aLoc.Multiply(theT.myScale);
-      aLoc.Add(aTheirLocAfter(aLoc));
-      myLoc = aLoc;
+    }
+    aLoc.Add(theT.myLoc);
+    myLoc = aLoc;
+    myMatrix = theT.myMatrix;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kTranslationHomothety:
+  {
+    gp_XYZ aLoc = myLoc;
+    aLoc.Multiply(theT.myScale);
+    aLoc.Add(theT.myLoc);
+    myLoc = aLoc;
+    myScale = theT.myScale;
+    myForm = theT.myForm;
+    break;
+  }
+  case kHomothetyHomothety:
+  {
+    gp_XYZ aLoc = myLoc;
+    aLoc.Multiply(theT.myScale);
+    aLoc.Add(theT.myLoc);
+    myLoc = aLoc;
+    myScale = myScale * theT.myScale;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kRotationLikeHomothety:
+  {
+    gp_XYZ aLoc = myLoc;
+    aLoc.Multiply(theT.myScale);
+    aLoc.Add(theT.myLoc);
+    myLoc = aLoc;
+    myScale = myScale * theT.myScale;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kHomothetyRotationLike:
+  {
+    // The forms differ, so theT is not this object.
+    gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+    if (theT.myScale != 1.0)
+    {
+      aLoc.Multiply(theT.myScale);
+      myScale = theT.myScale * myScale;
+    }
+    aLoc.Add(theT.myLoc);
+    myLoc = aLoc;
+    myMatrix = theT.myMatrix;
+    myForm = gp_CompoundTrsf;
+    break;
+  }
+  case kGeneral:
+  {
+    const gp_Mat aMyMatrix = myMatrix;
+    gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
+    if (theT.myScale != 1.0)
+    {
+      aLoc.Multiply(theT.myScale);
       myScale = myScale * theT.myScale;
-      break;
     }
-    case kPntMirrorPntMirror:
-    {
-      myScale = 1.0;
-      gp_XYZ aLoc = myLoc.Reversed();
-      aLoc.Add(aTheirLocAfter(aLoc));
-      myLoc = aLoc;
-      myForm = gp_Translation;
-      break;
-    }
-    case kAx1MirrorAx1Mirror:
-    {
-      const gp_Mat aMyMatrix = myMatrix;
-      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
-      aLoc.Add(aTheirLocAfter(aLoc));
-      myLoc = aLoc;
-      multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
-      myForm = gp_Rotation;
-      break;
-    }
-    case kRotationLikeTranslation:
-    {
-      myLoc.Add(theT.myLoc);
-      break;
-    }
-    case kHomothetyTranslation:
-    {
-      myLoc.Add(theT.myLoc);
-      break;
-    }
-    case kTranslationRotationLike:
-    {
-      // The forms differ, so theT is not this object: its fields are read in any order.
-      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
-      if (theT.myScale != 1.0)
-      {
-        myScale = theT.myScale;
-        aLoc.Multiply(theT.myScale);
-      }
-      aLoc.Add(theT.myLoc);
-      myLoc = aLoc;
-      myMatrix = theT.myMatrix;
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kTranslationHomothety:
-    {
-      gp_XYZ aLoc = myLoc;
-      aLoc.Multiply(theT.myScale);
-      aLoc.Add(theT.myLoc);
-      myLoc = aLoc;
-      myScale = theT.myScale;
-      myForm = theT.myForm;
-      break;
-    }
-    case kHomothetyHomothety:
-    {
-      gp_XYZ aLoc = myLoc;
-      aLoc.Multiply(theT.myScale);
-      aLoc.Add(theT.myLoc);
-      myLoc = aLoc;
-      myScale = myScale * theT.myScale;
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kRotationLikeHomothety:
-    {
-      gp_XYZ aLoc = myLoc;
-      aLoc.Multiply(theT.myScale);
-      aLoc.Add(theT.myLoc);
-      myLoc = aLoc;
-      myScale = myScale * theT.myScale;
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kHomothetyRotationLike:
-    {
-      // The forms differ, so theT is not this object.
-      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
-      if (theT.myScale != 1.0)
-      {
-        aLoc.Multiply(theT.myScale);
-        myScale = theT.myScale * myScale;
-      }
-      aLoc.Add(theT.myLoc);
-      myLoc = aLoc;
-      myMatrix = theT.myMatrix;
-      myForm = gp_CompoundTrsf;
-      break;
-    }
-    case kGeneral:
-    {
-      const gp_Mat aMyMatrix = myMatrix;
-      gp_XYZ aLoc = matrixTimes(theT.myMatrix.myMat, myLoc);
-      if (theT.myScale != 1.0)
-      {
-        aLoc.Multiply(theT.myScale);
-        myScale = myScale * theT.myScale;
-      }
-      aLoc.Add(aTheirLocAfter(aLoc));
-      myLoc = aLoc;
-      multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
-      myForm = gp_CompoundTrsf;
-      break;
-    }
+    aLoc.Add(aTheirLocAfter(aLoc));
+    myLoc = aLoc;
+    multiplyEntries(theT.myMatrix.myMat, aMyMatrix.myMat, myMatrix.myMat);
+    myForm = gp_CompoundTrsf;
+    break;
+  }
   }
 }
 
@@ -1078,16 +1066,16 @@ Standard_Boolean gp_Trsf::InitFromJson(const Standard_SStream& theSStream, Stand
   Standard_Integer aPos = theStreamPos;
 
   gp_XYZ aLocation;
-  if (!TKMathLite_Json::ProcessStreamName(aText, "Location", aPos)
-      || !TKMathLite_Json::InitRealValues(aText, aPos, 3, aLocation.ChangeData()))
+  if (!TKMathLite_Json::ProcessStreamName(aText, "Location", aPos) ||
+      !TKMathLite_Json::InitRealValues(aText, aPos, 3, aLocation.ChangeData()))
   {
     return Standard_False;
   }
   SetTranslation(gp_Vec(aLocation));
 
   Standard_Real aRows[9];
-  if (!TKMathLite_Json::ProcessStreamName(aText, "Matrix", aPos)
-      || !TKMathLite_Json::InitRealValues(aText, aPos, 9, aRows))
+  if (!TKMathLite_Json::ProcessStreamName(aText, "Matrix", aPos) ||
+      !TKMathLite_Json::InitRealValues(aText, aPos, 9, aRows))
   {
     return Standard_False;
   }

@@ -35,7 +35,8 @@ void gp_Vec::Mirror(const gp_Vec& theV)
   const Standard_Real aLength = theV.myXYZ.Modulus();
   if (aLength > gp::Resolution())
   {
-    TKMathLite_Reflect::ThroughLine(myXYZ, theV.myXYZ.X() / aLength, theV.myXYZ.Y() / aLength, theV.myXYZ.Z() / aLength);
+    TKMathLite_Reflect::ThroughLine(myXYZ, theV.myXYZ.X() / aLength, theV.myXYZ.Y() / aLength,
+                                    theV.myXYZ.Z() / aLength);
   }
 }
 
@@ -85,18 +86,18 @@ void gp_Vec::Transform(const gp_Trsf& theT)
 {
   switch (theT.Form())
   {
-    case gp_Identity:
-    case gp_Translation:
-      break;
-    case gp_PntMirror:
-      myXYZ.Reverse();
-      break;
-    case gp_Scale:
-      myXYZ.Multiply(theT.ScaleFactor());
-      break;
-    default:
-      myXYZ.Multiply(theT.VectorialPart());
-      break;
+  case gp_Identity:
+  case gp_Translation:
+    break;
+  case gp_PntMirror:
+    myXYZ.Reverse();
+    break;
+  case gp_Scale:
+    myXYZ.Multiply(theT.ScaleFactor());
+    break;
+  default:
+    myXYZ.Multiply(theT.VectorialPart());
+    break;
   }
 }
 

@@ -26,9 +26,8 @@ bool withinTolerance(const Standard_Real theA, const Standard_Real theB, const S
 
 Standard_Boolean gp_XYZ::IsEqual(const gp_XYZ& theOther, const Standard_Real theTolerance) const
 {
-  return withinTolerance(x, theOther.x, theTolerance)
-      && withinTolerance(y, theOther.y, theTolerance)
-      && withinTolerance(z, theOther.z, theTolerance);
+  return withinTolerance(x, theOther.x, theTolerance) && withinTolerance(y, theOther.y, theTolerance) &&
+         withinTolerance(z, theOther.z, theTolerance);
 }
 
 void gp_XYZ::DumpJson(Standard_OStream& theOStream, Standard_Integer /*theDepth*/) const

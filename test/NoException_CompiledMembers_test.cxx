@@ -16,7 +16,7 @@
 #include <sstream>
 
 #ifndef No_Exception
-  #error "this test is built with -DNo_Exception"
+#error "this test is built with -DNo_Exception"
 #endif
 
 namespace
@@ -28,7 +28,8 @@ __attribute__((noipa))
 #else
 __attribute__((noinline))
 #endif
-double zero(const double theSeed)
+double
+zero(const double theSeed)
 {
   return theSeed * 0.0;
 }

@@ -9,7 +9,7 @@
 #include <climits>
 
 #ifndef No_Exception
-  #error "this test is built with -DNo_Exception"
+#error "this test is built with -DNo_Exception"
 #endif
 
 namespace

@@ -11,7 +11,7 @@
 #include <climits>
 
 #ifndef No_Exception
-  #error "this test is built with -DNo_Exception"
+#error "this test is built with -DNo_Exception"
 #endif
 
 namespace

@@ -12,7 +12,7 @@
 #include <cmath>
 
 #ifndef No_Exception
-  #error "this test is built with -DNo_Exception"
+#error "this test is built with -DNo_Exception"
 #endif
 
 namespace

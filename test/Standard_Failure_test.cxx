@@ -106,20 +106,21 @@ TEST(Standard_Failure, PrintNamesTheClassAndTheMessage)
 TEST(Standard_Failure, RaiseIfMacrosThrowWhenTheConditionHolds)
 {
   const int anIndex = 4;
-  EXPECT_THROW({ Standard_OutOfRange_Raise_if(anIndex > 3, "index") }, Standard_OutOfRange);
-  EXPECT_NO_THROW({ Standard_OutOfRange_Raise_if(anIndex > 5, "index") });
-  EXPECT_THROW({ Standard_ConstructionError_Raise_if(true, "c") }, Standard_ConstructionError);
-  EXPECT_THROW({ Standard_NullValue_Raise_if(true, "n") }, Standard_NullValue);
-  EXPECT_THROW({ Standard_NumericError_Raise_if(true, "n") }, Standard_NumericError);
-  EXPECT_THROW({ Standard_RangeError_Raise_if(true, "r") }, Standard_RangeError);
-  EXPECT_THROW({ Standard_DomainError_Raise_if(true, "d") }, Standard_DomainError);
-  EXPECT_THROW({ gp_VectorWithNullMagnitude_Raise_if(true, "v") }, gp_VectorWithNullMagnitude);
+  EXPECT_THROW({Standard_OutOfRange_Raise_if(anIndex > 3, "index")}, Standard_OutOfRange);
+  EXPECT_NO_THROW({Standard_OutOfRange_Raise_if(anIndex > 5, "index")});
+  EXPECT_THROW({Standard_ConstructionError_Raise_if(true, "c")}, Standard_ConstructionError);
+  EXPECT_THROW({Standard_NullValue_Raise_if(true, "n")}, Standard_NullValue);
+  EXPECT_THROW({Standard_NumericError_Raise_if(true, "n")}, Standard_NumericError);
+  EXPECT_THROW({Standard_RangeError_Raise_if(true, "r")}, Standard_RangeError);
+  EXPECT_THROW({Standard_DomainError_Raise_if(true, "d")}, Standard_DomainError);
+  EXPECT_THROW({gp_VectorWithNullMagnitude_Raise_if(true, "v")}, gp_VectorWithNullMagnitude);
 }
 
 TEST(Standard_Failure, JumpReportsAndEndsTheProcess)
 {
   Standard_NumericError anError("bad value");
-  EXPECT_EXIT(anError.Jump(), testing::ExitedWithCode(1), "no catch was found\\.\n\t\\.\\.\\. The exception is:bad value");
+  EXPECT_EXIT(anError.Jump(), testing::ExitedWithCode(1),
+              "no catch was found\\.\n\t\\.\\.\\. The exception is:bad value");
 }
 
 TEST(Standard_Failure, StackLengthAddsABacktraceToNewFailures)

@@ -9,12 +9,12 @@
 TEST(Standard_NoException, RaiseIfExpandsToNothing)
 {
   int aReached = 0;
-  Standard_OutOfRange_Raise_if(true, "index") ++aReached;
-  Standard_ConstructionError_Raise_if(true, "null") ++aReached;
+  Standard_OutOfRange_Raise_if(true, "index")++ aReached;
+  Standard_ConstructionError_Raise_if(true, "null")++ aReached;
   EXPECT_EQ(aReached, 2);
 }
 
 TEST(Standard_NoException, AlwaysRaiseIfStillThrows)
 {
-  EXPECT_THROW({ Standard_OutOfRange_Always_Raise_if(true, "index") }, Standard_OutOfRange);
+  EXPECT_THROW({Standard_OutOfRange_Always_Raise_if(true, "index")}, Standard_OutOfRange);
 }

@@ -132,10 +132,7 @@ TEST(Standard_Real, ATan2ThrowsNullValueOnlyForTwoZeros)
   EXPECT_TRUE(std::isnan(ATan2(0.0, kNaN)));
 }
 
-TEST(Standard_Real, NullValueIsARangeError)
-{
-  EXPECT_THROW(ATan2(0.0, 0.0), Standard_RangeError);
-}
+TEST(Standard_Real, NullValueIsARangeError) { EXPECT_THROW(ATan2(0.0, 0.0), Standard_RangeError); }
 
 // ---------------------------------------------------------------- NextAfter and Epsilon
 
@@ -186,8 +183,8 @@ TEST(Standard_Real, EpsilonIsTheGapAwayFromZero)
   EXPECT_IDENTICAL_BITS(kDenormMin, Epsilon(DBL_MIN));
   EXPECT_IDENTICAL_BITS(DBL_MIN, Epsilon(0.0));
   EXPECT_IDENTICAL_BITS(DBL_MIN, Epsilon(-0.0));
-  EXPECT_IDENTICAL_BITS(0.0, Epsilon(DBL_MAX));     // DBL_MAX towards DBL_MAX stays put
-  EXPECT_IDENTICAL_BITS(-kInf, Epsilon(kInf));      // DBL_MAX - inf
+  EXPECT_IDENTICAL_BITS(0.0, Epsilon(DBL_MAX)); // DBL_MAX towards DBL_MAX stays put
+  EXPECT_IDENTICAL_BITS(-kInf, Epsilon(kInf));  // DBL_MAX - inf
   EXPECT_TRUE(std::isnan(Epsilon(kNaN)));
 }
 
@@ -198,7 +195,7 @@ TEST(Standard_Real, SignTakesTheSignOfTheSecondArgument)
   EXPECT_IDENTICAL_BITS(3.0, Sign(3.0, 2.0));
   EXPECT_IDENTICAL_BITS(3.0, Sign(-3.0, 2.0));
   EXPECT_IDENTICAL_BITS(-3.0, Sign(3.0, -2.0));
-  EXPECT_IDENTICAL_BITS(3.0, Sign(3.0, -0.0)); // -0 >= 0
+  EXPECT_IDENTICAL_BITS(3.0, Sign(3.0, -0.0));  // -0 >= 0
   EXPECT_IDENTICAL_BITS(-3.0, Sign(3.0, kNaN)); // NaN is not >= 0
   EXPECT_IDENTICAL_BITS(0.0, Sign(-0.0, 1.0));
   EXPECT_IDENTICAL_BITS(-0.0, Sign(0.0, -1.0));

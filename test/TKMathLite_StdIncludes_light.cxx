@@ -7,9 +7,9 @@
 #include <gp_Quaternion.hxx>
 #include <gp_Trsf.hxx>
 
-#if defined(_GLIBCXX_IOSTREAM) || defined(_GLIBCXX_SSTREAM) || defined(_GLIBCXX_STRING) \
-  || defined(_GLIBCXX_CMATH) || defined(_GLIBCXX_TYPE_TRAITS) || defined(_GLIBCXX_OSTREAM)
-  #error "a heavy standard header is reachable from gp_Quaternion.hxx or gp_Trsf.hxx"
+#if defined(_GLIBCXX_IOSTREAM) || defined(_GLIBCXX_SSTREAM) || defined(_GLIBCXX_STRING) || defined(_GLIBCXX_CMATH) ||  \
+    defined(_GLIBCXX_TYPE_TRAITS) || defined(_GLIBCXX_OSTREAM)
+#error "a heavy standard header is reachable from gp_Quaternion.hxx or gp_Trsf.hxx"
 #endif
 
 int main()

@@ -6,7 +6,7 @@
 
 namespace
 {
-const double THE_OURS[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,  M_LN10,     M_PI,     M_PI_2,
+const double THE_OURS[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,      M_LN10,  M_PI,     M_PI_2,
                            M_PI_4, M_1_PI,  M_2_PI,   M_2_SQRTPI, M_SQRT2, M_SQRT1_2};
 }
 
@@ -38,7 +38,7 @@ namespace
 
 TEST(TKMathLite_StdIncludes, MathConstantsAreGlibcs)
 {
-  const double aGlibc[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,  M_LN10,     M_PI,     M_PI_2,
+  const double aGlibc[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,      M_LN10,  M_PI,     M_PI_2,
                            M_PI_4, M_1_PI,  M_2_PI,   M_2_SQRTPI, M_SQRT2, M_SQRT1_2};
   static_assert(sizeof(aGlibc) == sizeof(THE_OURS), "one value each");
   for (size_t i = 0; i < sizeof(aGlibc) / sizeof(aGlibc[0]); ++i)
@@ -48,16 +48,15 @@ TEST(TKMathLite_StdIncludes, MathConstantsAreGlibcs)
 }
 
 //! Our integer trait must say what std::is_integral says, bool aside.
-template <typename TheType>
-constexpr bool agreesWithStd()
+template <typename TheType> constexpr bool agreesWithStd()
 {
-  return TKMathLite_Traits::IsInteger<TheType>::value
-      == (std::is_integral<TheType>::value && !std::is_same<typename std::remove_cv<TheType>::type, bool>::value);
+  return TKMathLite_Traits::IsInteger<TheType>::value ==
+         (std::is_integral<TheType>::value && !std::is_same<typename std::remove_cv<TheType>::type, bool>::value);
 }
 
-#define TKML_CHECK_TRAIT(theType)                                                           \
-  static_assert(agreesWithStd<theType>(), "IsInteger disagrees with std for " #theType);     \
-  static_assert(agreesWithStd<const theType>(), "IsInteger disagrees with std for const " #theType); \
+#define TKML_CHECK_TRAIT(theType)                                                                                      \
+  static_assert(agreesWithStd<theType>(), "IsInteger disagrees with std for " #theType);                               \
+  static_assert(agreesWithStd<const theType>(), "IsInteger disagrees with std for const " #theType);                   \
   static_assert(agreesWithStd<volatile theType>(), "IsInteger disagrees with std for volatile " #theType);
 
 enum THE_ENUM

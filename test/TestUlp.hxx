@@ -35,7 +35,8 @@ inline std::uint64_t ulps(double theA, double theB)
   {
     return (std::isnan(theA) && std::isnan(theB)) ? 0 : UINT64_MAX;
   }
-  const auto anOrdered = [](double theValue) {
+  const auto anOrdered = [](double theValue)
+  {
     std::uint64_t aBits = 0;
     std::memcpy(&aBits, &theValue, sizeof(aBits));
     return (aBits >> 63) != 0 ? -static_cast<std::int64_t>(aBits & 0x7fffffffffffffffULL) - 1
@@ -50,8 +51,8 @@ inline std::uint64_t ulps(double theA, double theB)
 inline std::string describe(double theExpected, double theActual)
 {
   const std::uint64_t aDistance = ulps(theExpected, theActual);
-  return "expected " + hex(theExpected) + ", got " + hex(theActual) + ", "
-         + (aDistance == UINT64_MAX ? std::string("NaN vs number") : std::to_string(aDistance) + " ulp");
+  return "expected " + hex(theExpected) + ", got " + hex(theActual) + ", " +
+         (aDistance == UINT64_MAX ? std::string("NaN vs number") : std::to_string(aDistance) + " ulp");
 }
 
 //! Success when the two doubles are the same bits (any NaN matches any NaN).
@@ -83,8 +84,7 @@ inline testing::AssertionResult identicalBits(double theExpected, double theActu
   {
     char aBuffer[96];
     std::snprintf(aBuffer, sizeof(aBuffer), "expected NaN 0x%016llx, got NaN 0x%016llx",
-                  static_cast<unsigned long long>(bits(theExpected)),
-                  static_cast<unsigned long long>(bits(theActual)));
+                  static_cast<unsigned long long>(bits(theExpected)), static_cast<unsigned long long>(bits(theActual)));
     return testing::AssertionFailure() << aBuffer;
   }
   return testing::AssertionFailure() << describe(theExpected, theActual);
@@ -123,7 +123,7 @@ testing::AssertionResult sameCoords(const TheCoords& theValue, double theX, doub
 #define EXPECT_SAME_BITS(theExpected, theActual) EXPECT_TRUE(::tkml_test::sameBits((theExpected), (theActual)))
 
 //! The same 64 bits, NaN sign and payload included, with hex values and the ULP distance on failure.
-#define EXPECT_IDENTICAL_BITS(theExpected, theActual)                                                          \
+#define EXPECT_IDENTICAL_BITS(theExpected, theActual)                                                                  \
   EXPECT_TRUE(::tkml_test::identicalBits((theExpected), (theActual)))
 
 #endif

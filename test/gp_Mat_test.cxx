@@ -37,8 +37,8 @@ void expectBits(const gp_Mat& theM, const double (&theExpected)[9])
   {
     const double aGot = theM.Value(i / 3 + 1, i % 3 + 1);
     EXPECT_TRUE(std::memcmp(&aGot, &theExpected[i], sizeof(double)) == 0)
-        << "entry (" << (i / 3 + 1) << ", " << (i % 3 + 1) << "): expected " << hex(theExpected[i])
-        << ", got " << hex(aGot);
+        << "entry (" << (i / 3 + 1) << ", " << (i % 3 + 1) << "): expected " << hex(theExpected[i]) << ", got "
+        << hex(aGot);
   }
 }
 
@@ -67,12 +67,12 @@ TEST(gp_Mat, RowsColumnsAndOutOfRangeIndicesPickTheThird)
   gp_Mat aM(1, 2, 3, 4, 5, 6, 7, 8, 9);
   EXPECT_EQ(gp_XYZ(2, 5, 8).X(), aM.Column(2).X());
   EXPECT_EQ(8.0, aM.Column(2).Z());
-  EXPECT_EQ(9.0, aM.Column(0).Z());   // not checked: the third column
+  EXPECT_EQ(9.0, aM.Column(0).Z()); // not checked: the third column
   EXPECT_EQ(6.0, aM.Column(-7).Y());
   EXPECT_EQ(4.0, aM.Row(2).X());
-  EXPECT_EQ(7.0, aM.Row(4).X());      // the third row
+  EXPECT_EQ(7.0, aM.Row(4).X()); // the third row
   EXPECT_EQ(5.0, aM.Diagonal().Y());
-  aM.SetCol(4, gp_XYZ(-1, -2, -3));   // no exception
+  aM.SetCol(4, gp_XYZ(-1, -2, -3)); // no exception
   expectBits(aM, {1, 2, -1, 4, 5, -2, 7, 8, -3});
   aM.SetRow(INT_MIN, gp_XYZ(0, 0, 0));
   expectBits(aM, {1, 2, -1, 4, 5, -2, 0, 0, 0});
@@ -177,7 +177,7 @@ TEST(gp_Mat, DeterminantAndSingularity)
   EXPECT_TRUE(aRankTwo.IsSingular());
   gp_Mat aTiny;
   aTiny.SetDiagonal(DBL_MIN, 1, 1);
-  EXPECT_TRUE(aTiny.IsSingular());    // |det| <= Resolution() is inclusive
+  EXPECT_TRUE(aTiny.IsSingular()); // |det| <= Resolution() is inclusive
   aTiny.SetDiagonal(-DBL_MIN * 2, 1, 1);
   EXPECT_FALSE(aTiny.IsSingular());
 }
@@ -190,14 +190,13 @@ TEST(gp_Mat, InverseTimesMatrixIsIdentity)
   const gp_Mat aProduct = kSample * anInv;
   expectNear(aProduct, {1, 0, 0, 0, 1, 0, 0, 0, 1}, 4 * DBL_EPSILON);
   expectBits(kSample.Inverted() * 25.0 / 25.0 * 25.0,
-             {12 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, -3 * (1.0 / 25.0) * 25.0,
-              -4 * (1.0 / 25.0) * 25.0, 8 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0,
-              1 * (1.0 / 25.0) * 25.0, -2 * (1.0 / 25.0) * 25.0, 6 * (1.0 / 25.0) * 25.0});
+             {12 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, -3 * (1.0 / 25.0) * 25.0, -4 * (1.0 / 25.0) * 25.0,
+              8 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, -2 * (1.0 / 25.0) * 25.0,
+              6 * (1.0 / 25.0) * 25.0});
   gp_Mat aM = kSample;
   aM.Invert();
-  expectBits(aM, {12 * (1.0 / 25.0), 1 * (1.0 / 25.0), -3 * (1.0 / 25.0),
-                  -4 * (1.0 / 25.0), 8 * (1.0 / 25.0), 1 * (1.0 / 25.0),
-                  1 * (1.0 / 25.0), -2 * (1.0 / 25.0), 6 * (1.0 / 25.0)});
+  expectBits(aM, {12 * (1.0 / 25.0), 1 * (1.0 / 25.0), -3 * (1.0 / 25.0), -4 * (1.0 / 25.0), 8 * (1.0 / 25.0),
+                  1 * (1.0 / 25.0), 1 * (1.0 / 25.0), -2 * (1.0 / 25.0), 6 * (1.0 / 25.0)});
 }
 
 TEST(gp_Mat, SingularInverseDoesNotThrow)
@@ -226,7 +225,7 @@ TEST(gp_Mat, ProductsAndPreProducts)
   aM.PreMultiply(aB); // B * A
   expectBits(aM, {1, 2, 0, 3, 7, 0, 0, 0, 2});
   aM = aA;
-  aM.Multiply(aM);    // aliasing: A * A
+  aM.Multiply(aM); // aliasing: A * A
   expectBits(aM, {1, 4, 0, 0, 1, 0, 0, 0, 1});
 }
 

@@ -26,8 +26,8 @@ const double kCapCos = 0.9999;
     if (!(std::fabs(aE[aC] - aA[aC]) <= theTol))
     {
       char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a (tolerance %a)", "xyzw"[aC],
-                    aE[aC], aA[aC], theTol);
+      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a (tolerance %a)", "xyzw"[aC], aE[aC], aA[aC],
+                    theTol);
       return ::testing::AssertionFailure() << aMsg;
     }
   }

@@ -43,7 +43,8 @@ const double kEulerTol = 16.0 * DBL_EPSILON;
     if (!(std::fabs(aDiff[aC]) <= theTol))
     {
       return ::testing::AssertionFailure()
-             << "component " << "xyzw"[aC] << ": expected (" << tkml_test::hex(theExpected.X()) << ", "
+             << "component "
+             << "xyzw"[aC] << ": expected (" << tkml_test::hex(theExpected.X()) << ", "
              << tkml_test::hex(theExpected.Y()) << ", " << tkml_test::hex(theExpected.Z()) << ", "
              << tkml_test::hex(theExpected.W()) << "), got (" << tkml_test::hex(theActual.X()) << ", "
              << tkml_test::hex(theActual.Y()) << ", " << tkml_test::hex(theActual.Z()) << ", "
@@ -66,9 +67,7 @@ const double kEulerTol = 16.0 * DBL_EPSILON;
 
 gp_Quaternion aboutAxis(const int theAxis, const double theAngle)
 {
-  return gp_Quaternion(gp_Vec(theAxis == 1 ? 1.0 : 0.0, theAxis == 2 ? 1.0 : 0.0,
-                              theAxis == 3 ? 1.0 : 0.0),
-                       theAngle);
+  return gp_Quaternion(gp_Vec(theAxis == 1 ? 1.0 : 0.0, theAxis == 2 ? 1.0 : 0.0, theAxis == 3 ? 1.0 : 0.0), theAngle);
 }
 
 } // namespace
@@ -113,7 +112,7 @@ TEST(gp_QuaternionTest, QuarterTurnAboutXMatrixAndYawPitchRoll)
     for (int aCol = 1; aCol <= 3; ++aCol)
     {
       EXPECT_TRUE(near(anExpected[aRow - 1][aCol - 1], aM(aRow, aCol), kChainTol))
-        << "entry (" << aRow << ", " << aCol << ")";
+          << "entry (" << aRow << ", " << aCol << ")";
     }
   }
 
@@ -290,29 +289,30 @@ TEST(gp_QuaternionTest, SetRotationOppositeVectorsPicksAnOrthogonalAxis)
 // Each input is checked to take the intended branch of the matrix conversion before the result is.
 TEST(gp_QuaternionTest, SetMatrixOfGetMatrixEveryBranch)
 {
-  const gp_Quaternion aCases[4] = {gp_Quaternion(0.1, -0.2, 0.3, 0.9).Normalized(),
-                                   gp_Quaternion(0.9, 0.2, -0.3, 0.1).Normalized(),
-                                   gp_Quaternion(-0.2, 0.9, 0.1, 0.3).Normalized(),
-                                   gp_Quaternion(0.3, -0.1, -0.9, 0.2).Normalized()};
+  const gp_Quaternion aCases[4] = {
+      gp_Quaternion(0.1, -0.2, 0.3, 0.9).Normalized(), gp_Quaternion(0.9, 0.2, -0.3, 0.1).Normalized(),
+      gp_Quaternion(-0.2, 0.9, 0.1, 0.3).Normalized(), gp_Quaternion(0.3, -0.1, -0.9, 0.2).Normalized()};
   for (int aCase = 0; aCase < 4; ++aCase)
   {
     const gp_Mat aM = aCases[aCase].GetMatrix();
     const double aTrace = aM(1, 1) + aM(2, 2) + aM(3, 3);
     switch (aCase)
     {
-      case 0: ASSERT_GT(aTrace, 0.0); break;
-      case 1:
-        ASSERT_LE(aTrace, 0.0);
-        ASSERT_TRUE(aM(1, 1) > aM(2, 2) && aM(1, 1) > aM(3, 3));
-        break;
-      case 2:
-        ASSERT_LE(aTrace, 0.0);
-        ASSERT_TRUE(aM(2, 2) >= aM(1, 1) && aM(2, 2) > aM(3, 3));
-        break;
-      default:
-        ASSERT_LE(aTrace, 0.0);
-        ASSERT_TRUE(aM(3, 3) >= aM(1, 1) && aM(3, 3) >= aM(2, 2));
-        break;
+    case 0:
+      ASSERT_GT(aTrace, 0.0);
+      break;
+    case 1:
+      ASSERT_LE(aTrace, 0.0);
+      ASSERT_TRUE(aM(1, 1) > aM(2, 2) && aM(1, 1) > aM(3, 3));
+      break;
+    case 2:
+      ASSERT_LE(aTrace, 0.0);
+      ASSERT_TRUE(aM(2, 2) >= aM(1, 1) && aM(2, 2) > aM(3, 3));
+      break;
+    default:
+      ASSERT_LE(aTrace, 0.0);
+      ASSERT_TRUE(aM(3, 3) >= aM(1, 1) && aM(3, 3) >= aM(2, 2));
+      break;
     }
     EXPECT_TRUE(sameRotation(aCases[aCase], gp_Quaternion(aM), kChainTol)) << "case " << aCase;
   }
@@ -425,32 +425,19 @@ struct EulerCase
 };
 
 const EulerCase kEulerCases[] = {
-  {gp_EulerAngles, "EulerAngles", {3, 1, 3}, false},
-  {gp_YawPitchRoll, "YawPitchRoll", {3, 2, 1}, false},
-  {gp_Extrinsic_XYZ, "Extrinsic_XYZ", {1, 2, 3}, true},
-  {gp_Extrinsic_XZY, "Extrinsic_XZY", {1, 3, 2}, true},
-  {gp_Extrinsic_YZX, "Extrinsic_YZX", {2, 3, 1}, true},
-  {gp_Extrinsic_YXZ, "Extrinsic_YXZ", {2, 1, 3}, true},
-  {gp_Extrinsic_ZXY, "Extrinsic_ZXY", {3, 1, 2}, true},
-  {gp_Extrinsic_ZYX, "Extrinsic_ZYX", {3, 2, 1}, true},
-  {gp_Intrinsic_XYZ, "Intrinsic_XYZ", {1, 2, 3}, false},
-  {gp_Intrinsic_XZY, "Intrinsic_XZY", {1, 3, 2}, false},
-  {gp_Intrinsic_YZX, "Intrinsic_YZX", {2, 3, 1}, false},
-  {gp_Intrinsic_YXZ, "Intrinsic_YXZ", {2, 1, 3}, false},
-  {gp_Intrinsic_ZXY, "Intrinsic_ZXY", {3, 1, 2}, false},
-  {gp_Intrinsic_ZYX, "Intrinsic_ZYX", {3, 2, 1}, false},
-  {gp_Extrinsic_XYX, "Extrinsic_XYX", {1, 2, 1}, true},
-  {gp_Extrinsic_XZX, "Extrinsic_XZX", {1, 3, 1}, true},
-  {gp_Extrinsic_YZY, "Extrinsic_YZY", {2, 3, 2}, true},
-  {gp_Extrinsic_YXY, "Extrinsic_YXY", {2, 1, 2}, true},
-  {gp_Extrinsic_ZYZ, "Extrinsic_ZYZ", {3, 2, 3}, true},
-  {gp_Extrinsic_ZXZ, "Extrinsic_ZXZ", {3, 1, 3}, true},
-  {gp_Intrinsic_XYX, "Intrinsic_XYX", {1, 2, 1}, false},
-  {gp_Intrinsic_XZX, "Intrinsic_XZX", {1, 3, 1}, false},
-  {gp_Intrinsic_YZY, "Intrinsic_YZY", {2, 3, 2}, false},
-  {gp_Intrinsic_YXY, "Intrinsic_YXY", {2, 1, 2}, false},
-  {gp_Intrinsic_ZXZ, "Intrinsic_ZXZ", {3, 1, 3}, false},
-  {gp_Intrinsic_ZYZ, "Intrinsic_ZYZ", {3, 2, 3}, false},
+    {gp_EulerAngles, "EulerAngles", {3, 1, 3}, false},     {gp_YawPitchRoll, "YawPitchRoll", {3, 2, 1}, false},
+    {gp_Extrinsic_XYZ, "Extrinsic_XYZ", {1, 2, 3}, true},  {gp_Extrinsic_XZY, "Extrinsic_XZY", {1, 3, 2}, true},
+    {gp_Extrinsic_YZX, "Extrinsic_YZX", {2, 3, 1}, true},  {gp_Extrinsic_YXZ, "Extrinsic_YXZ", {2, 1, 3}, true},
+    {gp_Extrinsic_ZXY, "Extrinsic_ZXY", {3, 1, 2}, true},  {gp_Extrinsic_ZYX, "Extrinsic_ZYX", {3, 2, 1}, true},
+    {gp_Intrinsic_XYZ, "Intrinsic_XYZ", {1, 2, 3}, false}, {gp_Intrinsic_XZY, "Intrinsic_XZY", {1, 3, 2}, false},
+    {gp_Intrinsic_YZX, "Intrinsic_YZX", {2, 3, 1}, false}, {gp_Intrinsic_YXZ, "Intrinsic_YXZ", {2, 1, 3}, false},
+    {gp_Intrinsic_ZXY, "Intrinsic_ZXY", {3, 1, 2}, false}, {gp_Intrinsic_ZYX, "Intrinsic_ZYX", {3, 2, 1}, false},
+    {gp_Extrinsic_XYX, "Extrinsic_XYX", {1, 2, 1}, true},  {gp_Extrinsic_XZX, "Extrinsic_XZX", {1, 3, 1}, true},
+    {gp_Extrinsic_YZY, "Extrinsic_YZY", {2, 3, 2}, true},  {gp_Extrinsic_YXY, "Extrinsic_YXY", {2, 1, 2}, true},
+    {gp_Extrinsic_ZYZ, "Extrinsic_ZYZ", {3, 2, 3}, true},  {gp_Extrinsic_ZXZ, "Extrinsic_ZXZ", {3, 1, 3}, true},
+    {gp_Intrinsic_XYX, "Intrinsic_XYX", {1, 2, 1}, false}, {gp_Intrinsic_XZX, "Intrinsic_XZX", {1, 3, 1}, false},
+    {gp_Intrinsic_YZY, "Intrinsic_YZY", {2, 3, 2}, false}, {gp_Intrinsic_YXY, "Intrinsic_YXY", {2, 1, 2}, false},
+    {gp_Intrinsic_ZXZ, "Intrinsic_ZXZ", {3, 1, 3}, false}, {gp_Intrinsic_ZYZ, "Intrinsic_ZYZ", {3, 2, 3}, false},
 };
 
 bool isProperEuler(const EulerCase& theCase) { return theCase.axes[0] == theCase.axes[2]; }
@@ -464,8 +451,7 @@ bool isOddProper(const EulerCase& theCase)
 
 //! The rotation the convention describes, built from elementary rotations: fixed axes compose
 //! right to left (the first rotation applies first), moving axes left to right.
-gp_Quaternion composeElementary(const EulerCase& theCase, const double theA, const double theB,
-                                const double theC)
+gp_Quaternion composeElementary(const EulerCase& theCase, const double theA, const double theB, const double theC)
 {
   const gp_Quaternion aFirst = aboutAxis(theCase.axes[0], theA);
   const gp_Quaternion aSecond = aboutAxis(theCase.axes[1], theB);
@@ -546,14 +532,12 @@ TEST_P(gp_QuaternionEulerTest, MatrixRoundTrip)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSequences, gp_QuaternionEulerTest, ::testing::ValuesIn(kEulerCases),
-                         [](const ::testing::TestParamInfo<EulerCase>& theInfo) {
-                           return std::string(theInfo.param.name);
-                         });
+                         [](const ::testing::TestParamInfo<EulerCase>& theInfo)
+                         { return std::string(theInfo.param.name); });
 
 TEST(gp_QuaternionTest, AliasesAndValuesOutsideTheEnumeration)
 {
-  const gp_EulerSequence anAliases[2][2] = {{gp_EulerAngles, gp_Intrinsic_ZXZ},
-                                            {gp_YawPitchRoll, gp_Intrinsic_ZYX}};
+  const gp_EulerSequence anAliases[2][2] = {{gp_EulerAngles, gp_Intrinsic_ZXZ}, {gp_YawPitchRoll, gp_Intrinsic_ZYX}};
   for (int anAlias = 0; anAlias < 2; ++anAlias)
   {
     gp_Quaternion aP, aQ;

@@ -22,55 +22,55 @@
 
 namespace
 {
-  const double kPi = 3.14159265358979323846;
+const double kPi = 3.14159265358979323846;
 
-  //! Asserts |theActual - theExpected| <= theTol (used where the expected value is 0 and a few
-  //! rounding errors of order DBL_EPSILON times the data size are inherent to the algorithm).
-  void expectNear(const double theExpected, const double theActual, const double theTol)
+//! Asserts |theActual - theExpected| <= theTol (used where the expected value is 0 and a few
+//! rounding errors of order DBL_EPSILON times the data size are inherent to the algorithm).
+void expectNear(const double theExpected, const double theActual, const double theTol)
+{
+  EXPECT_LE(std::fabs(theActual - theExpected), theTol) << tkml_test::describe(theExpected, theActual);
+}
+
+// Rotations by sin/cos of pi/2 leave cos(pi/2) = 6.1e-17 in the matrix: a few eps of the coordinates.
+const double kRoundingTol = 8.0 * DBL_EPSILON;
+
+//! A rotation whose scale has underflowed to +0 through two tiny scales: no setter accepts such a
+//! scale directly, Multiply does.
+gp_Trsf nullScaleRotation()
+{
+  gp_Trsf aT;
+  aT.SetRotation(gp_Ax1(gp_Pnt(), gp_Dir(0.0, 1.0, 0.0)), 0.4);
+  gp_Trsf aTiny;
+  aTiny.SetScale(gp_Pnt(), 1e-200);
+  aT.Multiply(aTiny);
+  aT.Multiply(aTiny);
+  return aT;
+}
+
+void expectExact(const gp_XYZ& theExpected, const gp_XYZ& theActual)
+{
+  for (int i = 1; i <= 3; ++i)
   {
-    EXPECT_LE(std::fabs(theActual - theExpected), theTol) << tkml_test::describe(theExpected, theActual);
-  }
-
-  // Rotations by sin/cos of pi/2 leave cos(pi/2) = 6.1e-17 in the matrix: a few eps of the coordinates.
-  const double kRoundingTol = 8.0 * DBL_EPSILON;
-
-  //! A rotation whose scale has underflowed to +0 through two tiny scales: no setter accepts such a
-  //! scale directly, Multiply does.
-  gp_Trsf nullScaleRotation()
-  {
-    gp_Trsf aT;
-    aT.SetRotation(gp_Ax1(gp_Pnt(), gp_Dir(0.0, 1.0, 0.0)), 0.4);
-    gp_Trsf aTiny;
-    aTiny.SetScale(gp_Pnt(), 1e-200);
-    aT.Multiply(aTiny);
-    aT.Multiply(aTiny);
-    return aT;
-  }
-
-  void expectExact(const gp_XYZ& theExpected, const gp_XYZ& theActual)
-  {
-    for (int i = 1; i <= 3; ++i)
-    {
-      EXPECT_EQ(theExpected.Coord(i), theActual.Coord(i))
+    EXPECT_EQ(theExpected.Coord(i), theActual.Coord(i))
         << "coordinate " << i << ": " << tkml_test::describe(theExpected.Coord(i), theActual.Coord(i));
-    }
-  }
-
-  void expectClose(const gp_XYZ& theExpected, const gp_XYZ& theActual, const double theTol)
-  {
-    for (int i = 1; i <= 3; ++i)
-    {
-      expectNear(theExpected.Coord(i), theActual.Coord(i), theTol);
-    }
-  }
-
-  gp_XYZ apply(const gp_Trsf& theT, const gp_XYZ& theP)
-  {
-    gp_XYZ aCopy = theP;
-    theT.Transforms(aCopy);
-    return aCopy;
   }
 }
+
+void expectClose(const gp_XYZ& theExpected, const gp_XYZ& theActual, const double theTol)
+{
+  for (int i = 1; i <= 3; ++i)
+  {
+    expectNear(theExpected.Coord(i), theActual.Coord(i), theTol);
+  }
+}
+
+gp_XYZ apply(const gp_Trsf& theT, const gp_XYZ& theP)
+{
+  gp_XYZ aCopy = theP;
+  theT.Transforms(aCopy);
+  return aCopy;
+}
+} // namespace
 
 TEST(gp_Trsf, DefaultIsIdentity)
 {
@@ -182,8 +182,7 @@ TEST(gp_Trsf, RotationFromQuaternionAndBack)
   aT.SetRotation(aQ);
   EXPECT_EQ(gp_Rotation, aT.Form());
   expectExact(gp_XYZ(0.0, 0.0, 0.0), aT.TranslationPart());
-  expectClose(gp_XYZ(std::cos(anAngle), std::sin(anAngle), 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)),
-              kRoundingTol);
+  expectClose(gp_XYZ(std::cos(anAngle), std::sin(anAngle), 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)), kRoundingTol);
 
   gp_XYZ anAxis;
   double aBack = 0.0;
@@ -296,9 +295,7 @@ TEST(gp_Trsf, RotationPartUpdatesForm)
 TEST(gp_Trsf, SetValuesExtractsCubeRootScale)
 {
   gp_Trsf aT;
-  aT.SetValues(2.0, 0.0, 0.0, 1.0,
-               0.0, 2.0, 0.0, 2.0,
-               0.0, 0.0, 2.0, 3.0);
+  aT.SetValues(2.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 2.0, 0.0, 0.0, 2.0, 3.0);
   EXPECT_EQ(gp_CompoundTrsf, aT.Form());
   EXPECT_EQ(2.0, aT.ScaleFactor());
   EXPECT_EQ(2.0, aT.Value(1, 1));
@@ -306,9 +303,7 @@ TEST(gp_Trsf, SetValuesExtractsCubeRootScale)
   EXPECT_EQ(3.0, aT.Value(3, 4));
 
   // a negative determinant gives a negative scale and an orthonormal, proper rotation part
-  aT.SetValues(0.0, -3.0, 0.0, 0.0,
-               3.0, 0.0, 0.0, 0.0,
-               0.0, 0.0, -3.0, 0.0);
+  aT.SetValues(0.0, -3.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0, 0.0, -3.0, 0.0);
   EXPECT_TRUE(tkml_test::withinUlps(-3.0, aT.ScaleFactor(), 1));
   EXPECT_TRUE(aT.IsNegative());
   expectClose(gp_XYZ(0.0, 3.0, 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)), 4.0 * kRoundingTol);
@@ -318,9 +313,7 @@ TEST(gp_Trsf, SetValuesWithNullDeterminantThrowsAndKeepsState)
 {
   gp_Trsf aT;
   aT.SetTranslation(gp_Vec(1.0, 2.0, 3.0));
-  EXPECT_THROW(aT.SetValues(1.0, 2.0, 3.0, 0.0,
-                            2.0, 4.0, 6.0, 0.0,
-                            0.0, 0.0, 1.0, 0.0), Standard_ConstructionError);
+  EXPECT_THROW(aT.SetValues(1.0, 2.0, 3.0, 0.0, 2.0, 4.0, 6.0, 0.0, 0.0, 0.0, 1.0, 0.0), Standard_ConstructionError);
   EXPECT_EQ(gp_Translation, aT.Form());
   expectExact(gp_XYZ(1.0, 2.0, 3.0), aT.TranslationPart());
 }
@@ -367,8 +360,7 @@ TEST(gp_Trsf, InvertUndoesEveryForm)
 
   gp_Trsf aRot;
   aRot.SetRotation(gp_Ax1(gp_Pnt(1.0, 1.0, 0.0), gp_Dir(0.0, 1.0, 0.0)), 0.4);
-  expectClose(gp_XYZ(3.0, 2.0, 1.0), apply(aRot.Inverted(), apply(aRot, gp_XYZ(3.0, 2.0, 1.0))),
-              4.0 * kRoundingTol);
+  expectClose(gp_XYZ(3.0, 2.0, 1.0), apply(aRot.Inverted(), apply(aRot, gp_XYZ(3.0, 2.0, 1.0))), 4.0 * kRoundingTol);
 
   gp_Trsf aMirror;
   aMirror.SetMirror(gp_Pnt(1.0, 0.0, 0.0));

@@ -93,13 +93,13 @@ TEST(gp_XYZ, ModulusOfPythagoreanQuadruple)
 TEST(gp_XYZ, IsEqualBoundIsInclusiveAndNaNNeverFails)
 {
   const gp_XYZ aV(1.0, 2.0, 3.0);
-  EXPECT_TRUE(aV.IsEqual(gp_XYZ(1.5, 2.0, 3.0), 0.5));  // exactly at the tolerance
+  EXPECT_TRUE(aV.IsEqual(gp_XYZ(1.5, 2.0, 3.0), 0.5)); // exactly at the tolerance
   EXPECT_FALSE(aV.IsEqual(gp_XYZ(1.5, 2.0, 3.0), std::nextafter(0.5, 0.0)));
-  EXPECT_TRUE(aV.IsEqual(aV, 0.0));                    // tol = 0 accepts an exact copy
-  EXPECT_FALSE(aV.IsEqual(gp_XYZ(1.0, 2.0, 3.5), 0.25)); // the last coordinate is tested too
-  EXPECT_TRUE(aV.IsEqual(gp_XYZ(kNaN, 2.0, 3.0), 0.0)); // NaN difference: not > tol
-  EXPECT_TRUE(aV.IsEqual(gp_XYZ(100, 200, 300), kNaN)); // NaN tolerance accepts everything
-  EXPECT_FALSE(aV.IsEqual(aV, -1.0));                   // negative tolerance rejects even equality
+  EXPECT_TRUE(aV.IsEqual(aV, 0.0));                                 // tol = 0 accepts an exact copy
+  EXPECT_FALSE(aV.IsEqual(gp_XYZ(1.0, 2.0, 3.5), 0.25));            // the last coordinate is tested too
+  EXPECT_TRUE(aV.IsEqual(gp_XYZ(kNaN, 2.0, 3.0), 0.0));             // NaN difference: not > tol
+  EXPECT_TRUE(aV.IsEqual(gp_XYZ(100, 200, 300), kNaN));             // NaN tolerance accepts everything
+  EXPECT_FALSE(aV.IsEqual(aV, -1.0));                               // negative tolerance rejects even equality
   EXPECT_TRUE(gp_XYZ(kInf, 0, 0).IsEqual(gp_XYZ(kInf, 0, 0), 0.0)); // inf - inf is NaN
 }
 

@@ -13,10 +13,7 @@
 namespace
 {
 //! True when theValue is zero with the sign bit as given.
-bool isZero(double theValue, bool theNegative)
-{
-  return theValue == 0.0 && std::signbit(theValue) == theNegative;
-}
+bool isZero(double theValue, bool theNegative) { return theValue == 0.0 && std::signbit(theValue) == theNegative; }
 
 void expectXYZ(const gp_XYZ& theV, double theX, double theY, double theZ)
 {
@@ -26,10 +23,7 @@ void expectXYZ(const gp_XYZ& theV, double theX, double theY, double theZ)
 }
 } // namespace
 
-TEST(gp, ResolutionIsTheSmallestNormalDouble)
-{
-  EXPECT_EQ(DBL_MIN, gp::Resolution());
-}
+TEST(gp, ResolutionIsTheSmallestNormalDouble) { EXPECT_EQ(DBL_MIN, gp::Resolution()); }
 
 TEST(gp, PointsAndDirections)
 {

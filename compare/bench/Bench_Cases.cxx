@@ -37,18 +37,18 @@
 #include "Bench_Registry.hxx"
 
 #if defined(BENCH_SIDE_OCCT) == defined(BENCH_SIDE_CLONE)
-  #error "compile Bench_Cases.cxx with exactly one of BENCH_SIDE_OCCT and BENCH_SIDE_CLONE"
+#error "compile Bench_Cases.cxx with exactly one of BENCH_SIDE_OCCT and BENCH_SIDE_CLONE"
 #endif
 #if defined(BENCH_GROUP_CORE) == defined(BENCH_GROUP_COVERAGE)
-  #error "compile Bench_Cases.cxx with exactly one of BENCH_GROUP_CORE and BENCH_GROUP_COVERAGE"
+#error "compile Bench_Cases.cxx with exactly one of BENCH_GROUP_CORE and BENCH_GROUP_COVERAGE"
 #endif
 
 #if defined(BENCH_SIDE_OCCT)
-  #define BENCH_SIDE bench::SideOcct
+#define BENCH_SIDE bench::SideOcct
 namespace occt_side
 {
 #else
-  #define BENCH_SIDE bench::SideClone
+#define BENCH_SIDE bench::SideClone
 namespace clone_side
 {
 using namespace ::TKMATHLITE_NAMESPACE;
@@ -62,7 +62,7 @@ struct Data
 {
   gp_Quaternion quat[kInputCount];
   gp_Quaternion quat2[kInputCount];
-  gp_Quaternion rawQuat[kInputCount];  //!< not unit length (scaled by 0.5 .. 2)
+  gp_Quaternion rawQuat[kInputCount]; //!< not unit length (scaled by 0.5 .. 2)
   gp_Mat rot[kInputCount];
   gp_Mat mat[kInputCount];
   gp_XYZ xyz[kInputCount];
@@ -77,7 +77,7 @@ struct Data
   gp_Ax2 ax2[kInputCount];
   gp_Ax3 ax3[kInputCount];
   gp_Ax3 ax3b[kInputCount];
-  gp_Trsf trsf[kInputCount];   //!< every fourth one of each form: rotation, compound, scale, compound with scale
+  gp_Trsf trsf[kInputCount]; //!< every fourth one of each form: rotation, compound, scale, compound with scale
   gp_Trsf trsf2[kInputCount];
   double angle[kInputCount];
   double angle2[kInputCount];
@@ -87,13 +87,13 @@ struct Data
   int power[kInputCount];
 #if defined(BENCH_GROUP_COVERAGE)
   // The coverage cases' own inputs, in their executable only: the core one builds what it always built.
-  int index[kInputCount];       //!< 1, 2, 3, 1, ...
-  gp_XYZ xyzNear[kInputCount];  //!< xyz moved by 0, 1e-13, 3e-8, 3e-7: IsEqual at 1e-7 true for three of four
-  gp_Vec vecNear[kInputCount];  //!< the same against vec3: IsEqual at 1e-7, 1e-12 rad true for two of four
-  gp_Ax1 ax1Near[kInputCount];  //!< coaxial with ax1 (at 1e-12 rad, 1e-7) for two of four
-  gp_Trsf driftTrsf[kInputCount];      //!< composed rotations: their matrix is orthogonal up to rounding only
-  double trsfValues[kInputCount][12];  //!< trsf's Value(1..3, 1..4), row by row
-  Standard_SStream ax1Json[kInputCount];  //!< what DumpJson writes of ax1, and so on
+  int index[kInputCount];                //!< 1, 2, 3, 1, ...
+  gp_XYZ xyzNear[kInputCount];           //!< xyz moved by 0, 1e-13, 3e-8, 3e-7: IsEqual at 1e-7 true for three of four
+  gp_Vec vecNear[kInputCount];           //!< the same against vec3: IsEqual at 1e-7, 1e-12 rad true for two of four
+  gp_Ax1 ax1Near[kInputCount];           //!< coaxial with ax1 (at 1e-12 rad, 1e-7) for two of four
+  gp_Trsf driftTrsf[kInputCount];        //!< composed rotations: their matrix is orthogonal up to rounding only
+  double trsfValues[kInputCount][12];    //!< trsf's Value(1..3, 1..4), row by row
+  Standard_SStream ax1Json[kInputCount]; //!< what DumpJson writes of ax1, and so on
   Standard_SStream ax2Json[kInputCount];
   Standard_SStream ax3Json[kInputCount];
   Standard_SStream dirJson[kInputCount];
@@ -113,20 +113,27 @@ static gp_Trsf mixedTrsf(const bench::RawInputs& theRaw, const std::size_t theI,
   gp_Trsf aT;
   switch (theI % 4)
   {
-    case 0: aT.SetRotation(gp_Ax1(aP, gp_Dir(aU[0], aU[1], aU[2])), theRaw.angle[theJ]); break;
-    case 1: aT.SetTransformation(gp_Quaternion(aQ[0], aQ[1], aQ[2], aQ[3]), gp_Vec(aV[0], aV[1], aV[2])); break;
-    case 2: aT.SetScale(aP, theRaw.scale[theJ]); break;
-    default:
-      aT.SetTransformation(gp_Ax3(aP, gp_Dir(aU[0], aU[1], aU[2]), gp_Dir(aU2[0], aU2[1], aU2[2])));
-      aT.SetScaleFactor(theRaw.scale[theJ]);
-      break;
+  case 0:
+    aT.SetRotation(gp_Ax1(aP, gp_Dir(aU[0], aU[1], aU[2])), theRaw.angle[theJ]);
+    break;
+  case 1:
+    aT.SetTransformation(gp_Quaternion(aQ[0], aQ[1], aQ[2], aQ[3]), gp_Vec(aV[0], aV[1], aV[2]));
+    break;
+  case 2:
+    aT.SetScale(aP, theRaw.scale[theJ]);
+    break;
+  default:
+    aT.SetTransformation(gp_Ax3(aP, gp_Dir(aU[0], aU[1], aU[2]), gp_Dir(aU2[0], aU2[1], aU2[2])));
+    aT.SetScaleFactor(theRaw.scale[theJ]);
+    break;
   }
   return aT;
 }
 
 static const Data& data()
 {
-  static const Data* const aData = []() {
+  static const Data* const aData = []()
+  {
     const bench::RawInputs& aRaw = bench::rawInputs();
     Data* aD = new Data();
     for (std::size_t i = 0; i < kInputCount; ++i)
@@ -183,7 +190,8 @@ static const Data& data()
       aD->driftTrsf[i] = aDrift;
       for (int aRow = 1; aRow <= 3; ++aRow)
       {
-        for (int aCol = 1; aCol <= 4; ++aCol) aD->trsfValues[i][(aRow - 1) * 4 + aCol - 1] = aD->trsf[i].Value(aRow, aCol);
+        for (int aCol = 1; aCol <= 4; ++aCol)
+          aD->trsfValues[i][(aRow - 1) * 4 + aCol - 1] = aD->trsf[i].Value(aRow, aCol);
       }
       aD->ax1[i].DumpJson(aD->ax1Json[i]);
       aD->ax2[i].DumpJson(aD->ax2Json[i]);
@@ -200,11 +208,7 @@ static const Data& data()
 }
 
 //! Keeps a result alive, so that the call cannot be optimised away.
-template <class T>
-inline void keep(T& theValue)
-{
-  benchmark::DoNotOptimize(theValue);
-}
+template <class T> inline void keep(T& theValue) { benchmark::DoNotOptimize(theValue); }
 
 //! The stream the DumpJson cases write into, one per side, emptied before each call with its buffer
 //! kept: a case times the member, not the construction of a stream.
@@ -219,10 +223,7 @@ static Standard_SStream& dumpStream()
 class TrsfOrthogonalizer : public gp_Trsf
 {
 public:
-  explicit TrsfOrthogonalizer(const gp_Trsf& theTrsf)
-      : gp_Trsf(theTrsf)
-  {
-  }
+  explicit TrsfOrthogonalizer(const gp_Trsf& theTrsf) : gp_Trsf(theTrsf) {}
   using gp_Trsf::Orthogonalize;
 };
 
@@ -236,38 +237,37 @@ public:
 // group becomes BENCH_SKIPPED, a function template that is never instantiated: its body stays in place
 // and is parsed, but generates no code, and may use inputs that only the other group's Data holds.
 #if defined(BENCH_GROUP_CORE)
-  #define BENCH(Id, Member) BENCH_IN_GROUP(Id, Member, "core")
-  #define BENCH_COVER(Id, Member) BENCH_SKIPPED(Id)
+#define BENCH(Id, Member) BENCH_IN_GROUP(Id, Member, "core")
+#define BENCH_COVER(Id, Member) BENCH_SKIPPED(Id)
 #else
-  #define BENCH(Id, Member) BENCH_SKIPPED(Id)
-  #define BENCH_COVER(Id, Member) BENCH_IN_GROUP(Id, Member, "coverage")
+#define BENCH(Id, Member) BENCH_SKIPPED(Id)
+#define BENCH_COVER(Id, Member) BENCH_IN_GROUP(Id, Member, "coverage")
 #endif
-#define BENCH_SKIPPED(Id)                                                   \
-  template <class SkippedData>                                              \
-  static inline void body_##Id(const SkippedData& in, const std::size_t i)
-#define BENCH_IN_GROUP(Id, Member, Group)                                                         \
-  static inline __attribute__((always_inline)) void body_##Id(const Data& in, const std::size_t i); \
-  static void timed_##Id(benchmark::State& theState)                                              \
-  {                                                                                               \
-    const Data& aData = data();                                                                   \
-    std::size_t anIndex = 0;                                                                      \
-    for (auto _ : theState)                                                                       \
-    {                                                                                             \
-      body_##Id(aData, anIndex);                                                                  \
-      anIndex = (anIndex + 1) & kInputMask;                                                       \
-    }                                                                                             \
-  }                                                                                               \
-  __attribute__((noinline)) void bench_drive_##Id(const std::size_t theCalls)                     \
-  {                                                                                               \
-    const Data& aData = data();                                                                   \
-    std::size_t anIndex = 0;                                                                      \
-    for (std::size_t aCall = 0; aCall < theCalls; ++aCall)                                        \
-    {                                                                                             \
-      body_##Id(aData, anIndex);                                                                  \
-      anIndex = (anIndex + 1) & kInputMask;                                                       \
-    }                                                                                             \
-  }                                                                                               \
-  static const bench::Registrar reg_##Id(#Id, Member, Group, BENCH_SIDE, &timed_##Id, &bench_drive_##Id); \
+#define BENCH_SKIPPED(Id)                                                                                              \
+  template <class SkippedData> static inline void body_##Id(const SkippedData& in, const std::size_t i)
+#define BENCH_IN_GROUP(Id, Member, Group)                                                                              \
+  static inline __attribute__((always_inline)) void body_##Id(const Data& in, const std::size_t i);                    \
+  static void timed_##Id(benchmark::State& theState)                                                                   \
+  {                                                                                                                    \
+    const Data& aData = data();                                                                                        \
+    std::size_t anIndex = 0;                                                                                           \
+    for (auto _ : theState)                                                                                            \
+    {                                                                                                                  \
+      body_##Id(aData, anIndex);                                                                                       \
+      anIndex = (anIndex + 1) & kInputMask;                                                                            \
+    }                                                                                                                  \
+  }                                                                                                                    \
+  __attribute__((noinline)) void bench_drive_##Id(const std::size_t theCalls)                                          \
+  {                                                                                                                    \
+    const Data& aData = data();                                                                                        \
+    std::size_t anIndex = 0;                                                                                           \
+    for (std::size_t aCall = 0; aCall < theCalls; ++aCall)                                                             \
+    {                                                                                                                  \
+      body_##Id(aData, anIndex);                                                                                       \
+      anIndex = (anIndex + 1) & kInputMask;                                                                            \
+    }                                                                                                                  \
+  }                                                                                                                    \
+  static const bench::Registrar reg_##Id(#Id, Member, Group, BENCH_SIDE, &timed_##Id, &bench_drive_##Id);              \
   static inline __attribute__((always_inline)) void body_##Id(const Data& in, const std::size_t i)
 
 #define NEXT(i) (((i) + 1) & kInputMask)
@@ -339,20 +339,20 @@ BENCH(Quat_IsEqual, "gp_Quaternion::IsEqual")
 }
 
 // Euler angles: all 26 sequences, both directions.
-#define BENCH_EULER(Seq)                                                                \
-  BENCH(Quat_SetEuler_##Seq, "gp_Quaternion::SetEulerAngles(" #Seq ")")                \
-  {                                                                                     \
-    gp_Quaternion aQ;                                                                   \
-    aQ.SetEulerAngles(gp_##Seq, in.angle[i], in.angle2[i], in.angle3[i]);               \
-    keep(aQ);                                                                           \
-  }                                                                                     \
-  BENCH(Quat_GetEuler_##Seq, "gp_Quaternion::GetEulerAngles(" #Seq ")")                \
-  {                                                                                     \
-    double anA = 0.0, aB = 0.0, aC = 0.0;                                               \
-    in.quat[i].GetEulerAngles(gp_##Seq, anA, aB, aC);                                   \
-    keep(anA);                                                                          \
-    keep(aB);                                                                           \
-    keep(aC);                                                                           \
+#define BENCH_EULER(Seq)                                                                                               \
+  BENCH(Quat_SetEuler_##Seq, "gp_Quaternion::SetEulerAngles(" #Seq ")")                                                \
+  {                                                                                                                    \
+    gp_Quaternion aQ;                                                                                                  \
+    aQ.SetEulerAngles(gp_##Seq, in.angle[i], in.angle2[i], in.angle3[i]);                                              \
+    keep(aQ);                                                                                                          \
+  }                                                                                                                    \
+  BENCH(Quat_GetEuler_##Seq, "gp_Quaternion::GetEulerAngles(" #Seq ")")                                                \
+  {                                                                                                                    \
+    double anA = 0.0, aB = 0.0, aC = 0.0;                                                                              \
+    in.quat[i].GetEulerAngles(gp_##Seq, anA, aB, aC);                                                                  \
+    keep(anA);                                                                                                         \
+    keep(aB);                                                                                                          \
+    keep(aC);                                                                                                          \
   }
 BENCH_EULER(EulerAngles)
 BENCH_EULER(YawPitchRoll)
@@ -897,13 +897,13 @@ BENCH_COVER(Trsf_InitFromJson, "gp_Trsf::InitFromJson")
 // ---------------------------------------------------------------- gp, the constants
 // The address is kept: a caller uses the constant by reference, copying it is the caller's cost.
 // No input is needed.
-#define BENCH_CONSTANT(Name, Type)            \
-  BENCH_COVER(Gp_##Name, "gp::" #Name)        \
-  {                                           \
-    (void)in;                                 \
-    (void)i;                                  \
-    const Type* aConstant = &gp::Name();      \
-    keep(aConstant);                          \
+#define BENCH_CONSTANT(Name, Type)                                                                                     \
+  BENCH_COVER(Gp_##Name, "gp::" #Name)                                                                                 \
+  {                                                                                                                    \
+    (void)in;                                                                                                          \
+    (void)i;                                                                                                           \
+    const Type* aConstant = &gp::Name();                                                                               \
+    keep(aConstant);                                                                                                   \
   }
 BENCH_CONSTANT(Origin, gp_Pnt)
 BENCH_CONSTANT(DX, gp_Dir)

@@ -18,24 +18,24 @@ const std::size_t kInputMask = kInputCount - 1;
 //! Ordinary, well-conditioned inputs: the everyday path of every member, not its corner cases.
 struct RawInputs
 {
-  double quat[kInputCount][4];   // unit quaternions (x, y, z, w)
-  double quat2[kInputCount][4];  // a second set, for products and interpolation
-  double rot[kInputCount][9];    // rotation matrices, row by row (every branch of SetMatrix)
-  double mat[kInputCount][9];    // general matrices, entries in [-10, 10]
-  double vec[kInputCount][3];    // vectors with entries in [-10, 10]
+  double quat[kInputCount][4];  // unit quaternions (x, y, z, w)
+  double quat2[kInputCount][4]; // a second set, for products and interpolation
+  double rot[kInputCount][9];   // rotation matrices, row by row (every branch of SetMatrix)
+  double mat[kInputCount][9];   // general matrices, entries in [-10, 10]
+  double vec[kInputCount][3];   // vectors with entries in [-10, 10]
   double vec2[kInputCount][3];
   double vec3[kInputCount][3];
-  double unit[kInputCount][3];   // unit vectors
+  double unit[kInputCount][3]; // unit vectors
   double unit2[kInputCount][3];
-  double angle[kInputCount];     // in [-pi, pi]
-  double param[kInputCount];     // in [0, 1]
-  double scale[kInputCount];     // in [0.5, 2]
-  int power[kInputCount];        // in [-3, 4]
-  int index[kInputCount];        // a row or column number: 1, 2, 3, 1, 2, ...
+  double angle[kInputCount]; // in [-pi, pi]
+  double param[kInputCount]; // in [0, 1]
+  double scale[kInputCount]; // in [0.5, 2]
+  int power[kInputCount];    // in [-3, 4]
+  int index[kInputCount];    // a row or column number: 1, 2, 3, 1, 2, ...
   // Near copies, for the tolerance tests (IsEqual, IsCoaxial): by index modulo 4, two or three of each
   // four entries pass the test and the others fail it (see rawInputs()).
-  double near[kInputCount][3];   // vec3 moved by 0, 1e-13, 3e-8 or 3e-7 in every coordinate
-  double coaxLoc[kInputCount][3];  // with coaxDir: an axis to test against the one through vec2 along unit
+  double near[kInputCount][3];    // vec3 moved by 0, 1e-13, 3e-8 or 3e-7 in every coordinate
+  double coaxLoc[kInputCount][3]; // with coaxDir: an axis to test against the one through vec2 along unit
   double coaxDir[kInputCount][3];
 };
 
@@ -100,7 +100,8 @@ inline void rotationOf(const double theQ[4], double theOut[9])
 
 inline const RawInputs& rawInputs()
 {
-  static const RawInputs* const aRaw = []() {
+  static const RawInputs* const aRaw = []()
+  {
     RawInputs* anIn = new RawInputs();
     Lcg aGen(20261213);
     for (std::size_t i = 0; i < kInputCount; ++i)
@@ -110,10 +111,14 @@ inline const RawInputs& rawInputs()
       double aQ[4];
       unitQuaternion(aGen, aQ);
       rotationOf(aQ, anIn->rot[i]);
-      for (double& aValue : anIn->mat[i]) aValue = aGen.uniform(-10.0, 10.0);
-      for (double& aValue : anIn->vec[i]) aValue = aGen.uniform(-10.0, 10.0);
-      for (double& aValue : anIn->vec2[i]) aValue = aGen.uniform(-10.0, 10.0);
-      for (double& aValue : anIn->vec3[i]) aValue = aGen.uniform(-10.0, 10.0);
+      for (double& aValue : anIn->mat[i])
+        aValue = aGen.uniform(-10.0, 10.0);
+      for (double& aValue : anIn->vec[i])
+        aValue = aGen.uniform(-10.0, 10.0);
+      for (double& aValue : anIn->vec2[i])
+        aValue = aGen.uniform(-10.0, 10.0);
+      for (double& aValue : anIn->vec3[i])
+        aValue = aGen.uniform(-10.0, 10.0);
       unitVector(aGen, anIn->unit[i]);
       unitVector(aGen, anIn->unit2[i]);
       anIn->angle[i] = aGen.uniform(-3.14159, 3.14159);
@@ -147,16 +152,20 @@ inline const RawInputs& rawInputs()
       }
       switch (i % 4)
       {
-        case 1:
-          for (int c = 0; c < 3; ++c) anIn->coaxDir[i][c] += 1e-14 * aSide[c];
-          break;
-        case 2:
-          for (int c = 0; c < 3; ++c) anIn->coaxLoc[i][c] = aP[c] + 1e-5 * aSide[c];
-          break;
-        case 3:
-          for (int c = 0; c < 3; ++c) anIn->coaxDir[i][c] = -aD[c];
-          break;
-        default: break;
+      case 1:
+        for (int c = 0; c < 3; ++c)
+          anIn->coaxDir[i][c] += 1e-14 * aSide[c];
+        break;
+      case 2:
+        for (int c = 0; c < 3; ++c)
+          anIn->coaxLoc[i][c] = aP[c] + 1e-5 * aSide[c];
+        break;
+      case 3:
+        for (int c = 0; c < 3; ++c)
+          anIn->coaxDir[i][c] = -aD[c];
+        break;
+      default:
+        break;
       }
     }
     return anIn;

@@ -18,12 +18,12 @@
 #include <vector>
 
 #if defined(__has_include)
-  #if __has_include(<valgrind/callgrind.h>)
-    #include <valgrind/callgrind.h>
-  #endif
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#endif
 #endif
 #if !defined(CALLGRIND_TOGGLE_COLLECT)
-  #define CALLGRIND_TOGGLE_COLLECT
+#define CALLGRIND_TOGGLE_COLLECT
 #endif
 
 #include "Bench_Registry.hxx"

@@ -24,12 +24,12 @@ enum Side
 
 struct CaseEntry
 {
-  std::string id;                           //!< the case's identifier, e.g. "Quat_SetMatrix"
-  std::string member;                       //!< e.g. "gp_Quaternion::SetMatrix"
-  std::string group;                        //!< "core" or "coverage", see Bench_Cases.cxx
+  std::string id;     //!< the case's identifier, e.g. "Quat_SetMatrix"
+  std::string member; //!< e.g. "gp_Quaternion::SetMatrix"
+  std::string group;  //!< "core" or "coverage", see Bench_Cases.cxx
   Side side;
-  void (*timed)(benchmark::State&);          //!< Google Benchmark body
-  void (*drive)(std::size_t);                //!< N calls, for instruction counting
+  void (*timed)(benchmark::State&); //!< Google Benchmark body
+  void (*drive)(std::size_t);       //!< N calls, for instruction counting
 };
 
 inline std::vector<CaseEntry>& registry()

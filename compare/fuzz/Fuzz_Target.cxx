@@ -56,7 +56,8 @@ std::string keyOf(const cmp::Scenario& theCase)
 //! whatever the link order.
 const std::vector<FuzzCase>& fuzzCases()
 {
-  static const std::vector<FuzzCase> aCases = [] {
+  static const std::vector<FuzzCase> aCases = []
+  {
     std::vector<std::string> aProblems;
     const std::vector<cmp::Pair> aPairs = cmp::pairedCases(aProblems);
     if (!aProblems.empty())
@@ -126,7 +127,10 @@ std::string describe(const cmp::Out& theOut)
   return aText;
 }
 
-std::uint16_t readU16(const std::uint8_t* theData) { return static_cast<std::uint16_t>(theData[0] | (theData[1] << 8)); }
+std::uint16_t readU16(const std::uint8_t* theData)
+{
+  return static_cast<std::uint16_t>(theData[0] | (theData[1] << 8));
+}
 
 //! Runs one record on both sides; aborts with a readable report on a difference.
 void runCall(const FuzzCase& theCase, int theCallIndex, const std::uint8_t* thePayload, std::size_t theSize)

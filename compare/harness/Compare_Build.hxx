@@ -55,9 +55,8 @@ inline gp_Mat matrixOfQuaternion(double theX, double theY, double theZ, double t
   const double xx = theX * theX, yy = theY * theY, zz = theZ * theZ;
   const double xy = theX * theY, xz = theX * theZ, yz = theY * theZ;
   const double wx = theW * theX, wy = theW * theY, wz = theW * theZ;
-  return gp_Mat(1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy),
-                2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx),
-                2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy));
+  return gp_Mat(1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy), 2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz),
+                2.0 * (yz - wx), 2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy));
 }
 
 //! Rotation matrices reaching every branch of a matrix-to-quaternion conversion: trace > 0, each
@@ -69,61 +68,65 @@ inline gp_Mat rotmat(cmp::In& in)
   const int aKind = in.pick(7);
   switch (aKind)
   {
-    case 0:
-    case 1:
-    case 2:
-    case 3: {
-      // kind k: component k (x, y, z, w) dominates
-      q[0] = in.ordinary();
-      q[1] = in.ordinary();
-      q[2] = in.ordinary();
-      q[3] = in.ordinary();
-      q[aKind] = (q[aKind] < 0 ? -1.0 : 1.0) * (25.0 + std::fabs(q[aKind]));
-      break;
+  case 0:
+  case 1:
+  case 2:
+  case 3:
+  {
+    // kind k: component k (x, y, z, w) dominates
+    q[0] = in.ordinary();
+    q[1] = in.ordinary();
+    q[2] = in.ordinary();
+    q[3] = in.ordinary();
+    q[aKind] = (q[aKind] < 0 ? -1.0 : 1.0) * (25.0 + std::fabs(q[aKind]));
+    break;
+  }
+  case 4:
+  {
+    // half turn about a unit axis, sometimes a tie such as (1, 1, 0)
+    double aX, aY, aZ;
+    in.unit(aX, aY, aZ);
+    if (!(std::fabs(aX) <= 1.0 && std::fabs(aY) <= 1.0 && std::fabs(aZ) <= 1.0))
+    {
+      aX = 0.0;
+      aY = 0.0;
+      aZ = 1.0;
     }
-    case 4: {
-      // half turn about a unit axis, sometimes a tie such as (1, 1, 0)
-      double aX, aY, aZ;
-      in.unit(aX, aY, aZ);
-      if (!(std::fabs(aX) <= 1.0 && std::fabs(aY) <= 1.0 && std::fabs(aZ) <= 1.0))
+    q[0] = aX;
+    q[1] = aY;
+    q[2] = aZ;
+    q[3] = 0.0;
+    break;
+  }
+  case 5:
+  {
+    // multiples of a quarter turn about a coordinate axis
+    static const double kHalfRoot = 0.70710678118654757;
+    const double aC[4] = {1.0, kHalfRoot, 0.0, -kHalfRoot};
+    const double aS[4] = {0.0, kHalfRoot, 1.0, kHalfRoot};
+    const int aTurn = in.pick(4);
+    q[0] = q[1] = q[2] = 0.0;
+    q[in.pick(3)] = aS[aTurn];
+    q[3] = aC[aTurn];
+    break;
+  }
+  default:
+  {
+    if (in.mode() == cmp::Mode::Special || in.mode() == cmp::Mode::Mixed)
+    {
+      double a[9];
+      for (int i = 0; i < 9; ++i)
       {
-        aX = 0.0;
-        aY = 0.0;
-        aZ = 1.0;
+        a[i] = in.real();
       }
-      q[0] = aX;
-      q[1] = aY;
-      q[2] = aZ;
-      q[3] = 0.0;
-      break;
+      return gp_Mat(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]);
     }
-    case 5: {
-      // multiples of a quarter turn about a coordinate axis
-      static const double kHalfRoot = 0.70710678118654757;
-      const double aC[4] = {1.0, kHalfRoot, 0.0, -kHalfRoot};
-      const double aS[4] = {0.0, kHalfRoot, 1.0, kHalfRoot};
-      const int aTurn = in.pick(4);
-      q[0] = q[1] = q[2] = 0.0;
-      q[in.pick(3)] = aS[aTurn];
-      q[3] = aC[aTurn];
-      break;
-    }
-    default: {
-      if (in.mode() == cmp::Mode::Special || in.mode() == cmp::Mode::Mixed)
-      {
-        double a[9];
-        for (int i = 0; i < 9; ++i)
-        {
-          a[i] = in.real();
-        }
-        return gp_Mat(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]);
-      }
-      q[0] = in.ordinary();
-      q[1] = in.ordinary();
-      q[2] = in.ordinary();
-      q[3] = in.ordinary();
-      break;
-    }
+    q[0] = in.ordinary();
+    q[1] = in.ordinary();
+    q[2] = in.ordinary();
+    q[3] = in.ordinary();
+    break;
+  }
   }
   const double aLen = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (!(aLen > 0.0))
@@ -138,24 +141,28 @@ inline gp_Mat mat(cmp::In& in)
 {
   switch (in.pick(6))
   {
-    case 0: return rotmat(in);
-    case 1: {
-      const double a = in.real(), b = in.real(), c = in.real();
-      const double k = in.real(), l = in.real();
-      const double d = in.real(), e = in.real(), f = in.real();
-      // rows: (a, b, c), k * (a, b, c), (d, e, f): singular
-      return gp_Mat(a, b, c, k * a, k * b, k * c, d * l, e, f);
-    }
-    case 2: {
-      const double a = in.real(), b = in.real(), c = in.real();
-      return gp_Mat(a, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, c);
-    }
-    default: {
-      const double a11 = in.real(), a12 = in.real(), a13 = in.real();
-      const double a21 = in.real(), a22 = in.real(), a23 = in.real();
-      const double a31 = in.real(), a32 = in.real(), a33 = in.real();
-      return gp_Mat(a11, a12, a13, a21, a22, a23, a31, a32, a33);
-    }
+  case 0:
+    return rotmat(in);
+  case 1:
+  {
+    const double a = in.real(), b = in.real(), c = in.real();
+    const double k = in.real(), l = in.real();
+    const double d = in.real(), e = in.real(), f = in.real();
+    // rows: (a, b, c), k * (a, b, c), (d, e, f): singular
+    return gp_Mat(a, b, c, k * a, k * b, k * c, d * l, e, f);
+  }
+  case 2:
+  {
+    const double a = in.real(), b = in.real(), c = in.real();
+    return gp_Mat(a, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, c);
+  }
+  default:
+  {
+    const double a11 = in.real(), a12 = in.real(), a13 = in.real();
+    const double a21 = in.real(), a22 = in.real(), a23 = in.real();
+    const double a31 = in.real(), a32 = in.real(), a33 = in.real();
+    return gp_Mat(a11, a12, a13, a21, a22, a23, a31, a32, a33);
+  }
   }
 }
 
@@ -165,35 +172,39 @@ inline gp_Quaternion quat(cmp::In& in)
 {
   switch (in.pick(6))
   {
-    case 0: {
-      const double x = in.real(), y = in.real(), z = in.real(), w = in.real();
-      return gp_Quaternion(x, y, z, w);
+  case 0:
+  {
+    const double x = in.real(), y = in.real(), z = in.real(), w = in.real();
+    return gp_Quaternion(x, y, z, w);
+  }
+  case 1:
+  {
+    if (in.pick(2) == 0)
+    {
+      return gp_Quaternion(0.0, 0.0, 0.0, 0.0);
     }
-    case 1: {
-      if (in.pick(2) == 0)
-      {
-        return gp_Quaternion(0.0, 0.0, 0.0, 0.0);
-      }
-      return gp_Quaternion();
+    return gp_Quaternion();
+  }
+  case 2:
+  {
+    double aX, aY, aZ;
+    in.randomUnit(aX, aY, aZ);
+    const double anAngle = in.angle();
+    const double aS = std::sin(0.5 * anAngle);
+    return gp_Quaternion(aX * aS, aY * aS, aZ * aS, std::cos(0.5 * anAngle));
+  }
+  default:
+  {
+    double q[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      q[i] = in.ordinary();
     }
-    case 2: {
-      double aX, aY, aZ;
-      in.randomUnit(aX, aY, aZ);
-      const double anAngle = in.angle();
-      const double aS = std::sin(0.5 * anAngle);
-      return gp_Quaternion(aX * aS, aY * aS, aZ * aS, std::cos(0.5 * anAngle));
-    }
-    default: {
-      double q[4];
-      for (int i = 0; i < 4; ++i)
-      {
-        q[i] = in.ordinary();
-      }
-      const int aBig = in.pick(4);
-      q[aBig] *= 8.0;
-      const double aLen = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      return gp_Quaternion(q[0] / aLen, q[1] / aLen, q[2] / aLen, q[3] / aLen);
-    }
+    const int aBig = in.pick(4);
+    q[aBig] *= 8.0;
+    const double aLen = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    return gp_Quaternion(q[0] / aLen, q[1] / aLen, q[2] / aLen, q[3] / aLen);
+  }
   }
 }
 
@@ -265,53 +276,76 @@ inline gp_Trsf trsf(cmp::In& in)
   gp_Trsf aT;
   switch (in.pick(11))
   {
-    case 0: break;
-    case 1: aT.SetTranslation(vec(in)); break;
-    case 2: {
-      const gp_Ax1 anAxis = ax1(in);
-      aT.SetRotation(anAxis, in.angle());
-      break;
+  case 0:
+    break;
+  case 1:
+    aT.SetTranslation(vec(in));
+    break;
+  case 2:
+  {
+    const gp_Ax1 anAxis = ax1(in);
+    aT.SetRotation(anAxis, in.angle());
+    break;
+  }
+  case 3:
+  {
+    const gp_Pnt aP = pnt(in);
+    aT.SetScale(aP, in.real());
+    break;
+  }
+  case 4:
+    aT.SetMirror(pnt(in));
+    break;
+  case 5:
+    aT.SetMirror(ax1(in));
+    break;
+  case 6:
+    aT.SetMirror(ax2(in));
+    break;
+  case 7:
+  {
+    const gp_Ax3 aFrom = ax3(in);
+    const gp_Ax3 aTo = ax3(in);
+    aT.SetTransformation(aFrom, aTo);
+    break;
+  }
+  case 8:
+    aT.SetRotation(quat(in));
+    break;
+  case 9:
+  {
+    double a[12];
+    for (int i = 0; i < 12; ++i)
+    {
+      a[i] = in.real();
     }
-    case 3: {
-      const gp_Pnt aP = pnt(in);
-      aT.SetScale(aP, in.real());
-      break;
-    }
-    case 4: aT.SetMirror(pnt(in)); break;
-    case 5: aT.SetMirror(ax1(in)); break;
-    case 6: aT.SetMirror(ax2(in)); break;
-    case 7: {
-      const gp_Ax3 aFrom = ax3(in);
-      const gp_Ax3 aTo = ax3(in);
-      aT.SetTransformation(aFrom, aTo);
-      break;
-    }
-    case 8: aT.SetRotation(quat(in)); break;
-    case 9: {
-      double a[12];
-      for (int i = 0; i < 12; ++i)
-      {
-        a[i] = in.real();
-      }
-      aT.SetValues(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11]);
-      break;
-    }
-    default: {
-      const gp_Ax1 anAxis = ax1(in);
-      aT.SetRotation(anAxis, in.angle());
-      gp_Trsf aScale;
-      const gp_Pnt aP = pnt(in);
-      aScale.SetScale(aP, in.real());
-      aT.Multiply(aScale);
-      break;
-    }
+    aT.SetValues(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11]);
+    break;
+  }
+  default:
+  {
+    const gp_Ax1 anAxis = ax1(in);
+    aT.SetRotation(anAxis, in.angle());
+    gp_Trsf aScale;
+    const gp_Pnt aP = pnt(in);
+    aScale.SetScale(aP, in.real());
+    aT.Multiply(aScale);
+    break;
+  }
   }
   switch (in.pick(8))
   {
-    case 0: aT.SetScaleFactor(in.real()); break;
-    case 1: aT.SetTranslationPart(vec(in)); break;
-    case 2: aT.SetForm(trsfForm(in.form())); break;
-    default: break;
+  case 0:
+    aT.SetScaleFactor(in.real());
+    break;
+  case 1:
+    aT.SetTranslationPart(vec(in));
+    break;
+  case 2:
+    aT.SetForm(trsfForm(in.form()));
+    break;
+  default:
+    break;
   }
   return aT;
 }

@@ -17,14 +17,22 @@ inline double tolerance(In& in)
 {
   switch (in.pick(9))
   {
-    case 0: return 0.0;
-    case 1: return 1e-12;
-    case 2: return 1e-7;
-    case 3: return 1e-3;
-    case 4: return in.real();
-    case 5: return std::fabs(in.ordinary());
-    case 6: return in.pick(2) == 0 ? std::nan("") : HUGE_VAL;
-    default: return 0.5 * std::fabs(in.ordinary());
+  case 0:
+    return 0.0;
+  case 1:
+    return 1e-12;
+  case 2:
+    return 1e-7;
+  case 3:
+    return 1e-3;
+  case 4:
+    return in.real();
+  case 5:
+    return std::fabs(in.ordinary());
+  case 6:
+    return in.pick(2) == 0 ? std::nan("") : HUGE_VAL;
+  default:
+    return 0.5 * std::fabs(in.ordinary());
   }
 }
 
@@ -47,30 +55,38 @@ inline gp_Dir nearDir(cmp::In& in, const gp_Dir& theBase)
   const double aHair = kHairs[in.pick(7)];
   switch (in.pick(3))
   {
-    case 0: aX += aHair; break;
-    case 1: aY += aHair; break;
-    default: aZ += aHair; break;
+  case 0:
+    aX += aHair;
+    break;
+  case 1:
+    aY += aHair;
+    break;
+  default:
+    aZ += aHair;
+    break;
   }
   return gp_Dir(aX, aY, aZ);
 }
 
 //! A direction for the setters of a gp_Ax2 or gp_Ax3: near the frame's X, Y or main direction
 //! (every branch of the setters), or a draw.
-template <class Frame>
-gp_Dir branchDir(cmp::In& in, const Frame& theFrame)
+template <class Frame> gp_Dir branchDir(cmp::In& in, const Frame& theFrame)
 {
   switch (in.pick(5))
   {
-    case 0: return nearDir(in, theFrame.XDirection());
-    case 1: return nearDir(in, theFrame.YDirection());
-    case 2: return nearDir(in, theFrame.Direction());
-    default: return dir(in);
+  case 0:
+    return nearDir(in, theFrame.XDirection());
+  case 1:
+    return nearDir(in, theFrame.YDirection());
+  case 2:
+    return nearDir(in, theFrame.Direction());
+  default:
+    return dir(in);
   }
 }
 
 //! A point on the plane of a gp_Ax2 or gp_Ax3 (or by a hair off it), for IsCoplanar.
-template <class Frame>
-gp_Pnt pointNearPlane(cmp::In& in, const Frame& theFrame)
+template <class Frame> gp_Pnt pointNearPlane(cmp::In& in, const Frame& theFrame)
 {
   const gp_Pnt& aP = theFrame.Location();
   const gp_Dir& aX = theFrame.XDirection();

@@ -17,8 +17,8 @@ std::string testName(const std::string& theMember, const std::string& theFamily)
   std::string aName;
   for (const char aChar : theMember + "__" + theFamily)
   {
-    const bool aPlain = (aChar >= 'a' && aChar <= 'z') || (aChar >= 'A' && aChar <= 'Z') ||
-                        (aChar >= '0' && aChar <= '9');
+    const bool aPlain =
+        (aChar >= 'a' && aChar <= 'z') || (aChar >= 'A' && aChar <= 'Z') || (aChar >= '0' && aChar <= '9');
     if (aPlain)
     {
       aName += aChar;
@@ -26,9 +26,9 @@ std::string testName(const std::string& theMember, const std::string& theFamily)
     else
     {
       // operator symbols become words, so that operator+ and operator- do not share a name
-      static const char* const kWords[][2] = {{"+", "plus"}, {"-", "minus"}, {"*", "times"}, {"/", "div"},
-                                              {"=", "eq"},   {"!", "not"},   {"^", "xor"},   {"&", ""},
-                                              {"~", "tilde"}, {"<", "lt"},   {">", "gt"},    {"%", "mod"}};
+      static const char* const kWords[][2] = {{"+", "plus"},  {"-", "minus"}, {"*", "times"}, {"/", "div"},
+                                              {"=", "eq"},    {"!", "not"},   {"^", "xor"},   {"&", ""},
+                                              {"~", "tilde"}, {"<", "lt"},    {">", "gt"},    {"%", "mod"}};
       const char* aWord = "";
       for (const auto& aPair : kWords)
       {
@@ -59,9 +59,10 @@ public:
   {
     const cmp::CaseResult aResult = cmp::runPair(myPair);
     EXPECT_EQ(aResult.beyondTolerance, 0)
-        << aResult.beyondTolerance << " of " << aResult.calls << " calls differ from OCCT (outcome mismatches: "
-        << aResult.outcomeMismatches << ", max ulp: " << aResult.maxUlp << "), seed " << cmp::suiteSeed()
-        << ", case at " << myPair.occt->file << ":" << myPair.occt->line << "\n  "
+        << aResult.beyondTolerance << " of " << aResult.calls
+        << " calls differ from OCCT (outcome mismatches: " << aResult.outcomeMismatches
+        << ", max ulp: " << aResult.maxUlp << "), seed " << cmp::suiteSeed() << ", case at " << myPair.occt->file << ":"
+        << myPair.occt->line << "\n  "
         << (aResult.firstFailures.empty() ? std::string() : aResult.firstFailures.front())
         << (aResult.firstFailures.size() > 1 ? "\n  " + aResult.firstFailures[1] : std::string());
     EXPECT_EQ(aResult.outcomeMismatches, 0);

@@ -35,8 +35,7 @@ class In
 {
 public:
   In(std::uint64_t theSeed, int theCaseIndex)
-      : myState(theSeed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(theCaseIndex + 1))),
-        myCase(theCaseIndex)
+      : myState(theSeed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(theCaseIndex + 1))), myCase(theCaseIndex)
   {
     next();
     next();
@@ -60,11 +59,16 @@ public:
   {
     switch (myCase % 10)
     {
-      case 5: return Mode::Wide;
-      case 6: return Mode::Special;
-      case 7: return Mode::Mixed;
-      case 8: return Mode::Ties;
-      default: return Mode::Ordinary;
+    case 5:
+      return Mode::Wide;
+    case 6:
+      return Mode::Special;
+    case 7:
+      return Mode::Mixed;
+    case 8:
+      return Mode::Ties;
+    default:
+      return Mode::Ordinary;
     }
   }
 
@@ -161,11 +165,16 @@ public:
     }
     switch (mode())
     {
-      case Mode::Wide: return pick(4) == 0 ? ordinary() : wide();
-      case Mode::Special: return pick(3) == 0 ? ordinary() : special();
-      case Mode::Mixed: return any();
-      case Mode::Ties: return tie();
-      default: return ordinary();
+    case Mode::Wide:
+      return pick(4) == 0 ? ordinary() : wide();
+    case Mode::Special:
+      return pick(3) == 0 ? ordinary() : special();
+    case Mode::Mixed:
+      return any();
+    case Mode::Ties:
+      return tie();
+    default:
+      return ordinary();
     }
   }
 
@@ -178,10 +187,14 @@ public:
     }
     switch (pick(4))
     {
-      case 0: return wide();
-      case 1: return special();
-      case 2: return tie();
-      default: return ordinary();
+    case 0:
+      return wide();
+    case 1:
+      return special();
+    case 2:
+      return tie();
+    default:
+      return ordinary();
     }
   }
 
@@ -209,10 +222,14 @@ public:
       const double aBase = M_PI_2 * static_cast<double>(pick(9) - 4);
       switch (pick(4))
       {
-        case 0: return aBase;
-        case 1: return std::nextafter(aBase, 100.0);
-        case 2: return std::nextafter(aBase, -100.0);
-        default: return aBase + (flag() ? 1e-9 : -1e-9);
+      case 0:
+        return aBase;
+      case 1:
+        return std::nextafter(aBase, 100.0);
+      case 2:
+        return std::nextafter(aBase, -100.0);
+      default:
+        return aBase + (flag() ? 1e-9 : -1e-9);
       }
     }
     return -7.0 + 14.0 * unitInterval();
@@ -290,48 +307,54 @@ public:
     }
     switch (aKind)
     {
-      case 0:
-      case 1: {
-        randomUnit(theX, theY, theZ);
-        return;
+    case 0:
+    case 1:
+    {
+      randomUnit(theX, theY, theZ);
+      return;
+    }
+    case 2:
+    {
+      axis(theX, theY, theZ);
+      return;
+    }
+    case 3:
+    {
+      axis(theX, theY, theZ);
+      const double aHair = (flag() ? 1.0 : -1.0) * (pick(2) == 0 ? 1e-9 : 1e-17);
+      double* aParts[3] = {&theX, &theY, &theZ};
+      *aParts[pick(3)] += aHair;
+      normalise(theX, theY, theZ);
+      return;
+    }
+    case 4:
+    {
+      theX = tie();
+      theY = tie();
+      theZ = tie();
+      if (theX == 0.0 && theY == 0.0 && theZ == 0.0)
+      {
+        theZ = 1.0;
       }
-      case 2: {
-        axis(theX, theY, theZ);
-        return;
-      }
-      case 3: {
-        axis(theX, theY, theZ);
-        const double aHair = (flag() ? 1.0 : -1.0) * (pick(2) == 0 ? 1e-9 : 1e-17);
-        double* aParts[3] = {&theX, &theY, &theZ};
-        *aParts[pick(3)] += aHair;
-        normalise(theX, theY, theZ);
-        return;
-      }
-      case 4: {
-        theX = tie();
-        theY = tie();
-        theZ = tie();
-        if (theX == 0.0 && theY == 0.0 && theZ == 0.0)
-        {
-          theZ = 1.0;
-        }
-        normalise(theX, theY, theZ);
-        return;
-      }
-      case 5: {
-        randomUnit(theX, theY, theZ);
-        const double aScale = pick(2) == 0 ? 1e-200 : 1e200;
-        theX *= aScale;
-        theY *= aScale;
-        theZ *= aScale;
-        return;
-      }
-      default: {
-        theX = any();
-        theY = any();
-        theZ = any();
-        return;
-      }
+      normalise(theX, theY, theZ);
+      return;
+    }
+    case 5:
+    {
+      randomUnit(theX, theY, theZ);
+      const double aScale = pick(2) == 0 ? 1e-200 : 1e200;
+      theX *= aScale;
+      theY *= aScale;
+      theZ *= aScale;
+      return;
+    }
+    default:
+    {
+      theX = any();
+      theY = any();
+      theZ = any();
+      return;
+    }
     }
   }
 
@@ -367,9 +390,15 @@ public:
     const double aSign = flag() ? 1.0 : -1.0;
     switch (pick(3))
     {
-      case 0: theX = aSign; break;
-      case 1: theY = aSign; break;
-      default: theZ = aSign; break;
+    case 0:
+      theX = aSign;
+      break;
+    case 1:
+      theY = aSign;
+      break;
+    default:
+      theZ = aSign;
+      break;
     }
   }
 

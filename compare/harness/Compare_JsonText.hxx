@@ -26,17 +26,28 @@ inline std::string jsonNumber(In& in, double theValue)
   char aBuf[64];
   switch (in.pick(16))
   {
-    case 0: std::snprintf(aBuf, sizeof(aBuf), "%.6g", theValue); return aBuf;
-    case 1: std::snprintf(aBuf, sizeof(aBuf), "%a", theValue); return aBuf;
-    case 2: std::snprintf(aBuf, sizeof(aBuf), " %.17g", theValue); return aBuf;
-    case 3: std::snprintf(aBuf, sizeof(aBuf), "%.17gxyz", theValue); return aBuf;
-    case 4: {
-      static const char* const kOdd[] = {"inf", "-Infinity", "nan", "NaN(0x12)", "-nan", "", "abc",
-                                         "+1", "1e", "0x", "1e400", "-1e-400", ".5", "5.", " ", "0X1P-2",
-                                         "  -0", "INF", "1,5", "--1"};
-      return kOdd[in.pick(static_cast<int>(sizeof(kOdd) / sizeof(kOdd[0])))];
-    }
-    default: std::snprintf(aBuf, sizeof(aBuf), "%.17g", theValue); return aBuf;
+  case 0:
+    std::snprintf(aBuf, sizeof(aBuf), "%.6g", theValue);
+    return aBuf;
+  case 1:
+    std::snprintf(aBuf, sizeof(aBuf), "%a", theValue);
+    return aBuf;
+  case 2:
+    std::snprintf(aBuf, sizeof(aBuf), " %.17g", theValue);
+    return aBuf;
+  case 3:
+    std::snprintf(aBuf, sizeof(aBuf), "%.17gxyz", theValue);
+    return aBuf;
+  case 4:
+  {
+    static const char* const kOdd[] = {"inf", "-Infinity", "nan",  "NaN(0x12)", "-nan",    "",   "abc",
+                                       "+1",  "1e",        "0x",   "1e400",     "-1e-400", ".5", "5.",
+                                       " ",   "0X1P-2",    "  -0", "INF",       "1,5",     "--1"};
+    return kOdd[in.pick(static_cast<int>(sizeof(kOdd) / sizeof(kOdd[0])))];
+  }
+  default:
+    std::snprintf(aBuf, sizeof(aBuf), "%.17g", theValue);
+    return aBuf;
   }
 }
 
@@ -49,19 +60,37 @@ inline std::string jsonField(In& in, const char* theName, const double theValues
   {
     switch (in.pick(9))
     {
-      case 0: aName[0] = static_cast<char>(aName[0] + 32); break; // "location"
-      case 1: aOpen = "\":["; break;
-      case 2: aOpen = "\": "; break;
-      case 3: aSep1 = ","; break;
-      case 4: aSep2 = " "; break;
-      case 5: aClose = ""; break;
-      case 6: aClose = "}"; break;
-      case 7: aOpen = "\": ]"; break;
-      default: aName += "X"; break;
+    case 0:
+      aName[0] = static_cast<char>(aName[0] + 32);
+      break; // "location"
+    case 1:
+      aOpen = "\":[";
+      break;
+    case 2:
+      aOpen = "\": ";
+      break;
+    case 3:
+      aSep1 = ",";
+      break;
+    case 4:
+      aSep2 = " ";
+      break;
+    case 5:
+      aClose = "";
+      break;
+    case 6:
+      aClose = "}";
+      break;
+    case 7:
+      aOpen = "\": ]";
+      break;
+    default:
+      aName += "X";
+      break;
     }
   }
-  return "\"" + aName + aOpen + jsonNumber(in, theValues[0]) + aSep1 + jsonNumber(in, theValues[1]) + aSep2
-         + jsonNumber(in, theValues[2]) + aClose;
+  return "\"" + aName + aOpen + jsonNumber(in, theValues[0]) + aSep1 + jsonNumber(in, theValues[1]) + aSep2 +
+         jsonNumber(in, theValues[2]) + aClose;
 }
 
 //! Three values for a field: a location from the family, or direction-like triples (unit, null,
@@ -77,11 +106,27 @@ inline void jsonTriple(In& in, bool theIsDirection, double theValues[3])
   }
   switch (in.pick(8))
   {
-    case 0: theValues[0] = theValues[1] = theValues[2] = 0.0; break;
-    case 1: theValues[0] = 1e300; theValues[1] = 0.0; theValues[2] = 1.0; break;
-    case 2: theValues[0] = std::nan(""); theValues[1] = 0.0; theValues[2] = 1.0; break;
-    case 3: theValues[0] = HUGE_VAL; theValues[1] = 0.0; theValues[2] = 1.0; break;
-    default: in.unit(theValues[0], theValues[1], theValues[2]); break;
+  case 0:
+    theValues[0] = theValues[1] = theValues[2] = 0.0;
+    break;
+  case 1:
+    theValues[0] = 1e300;
+    theValues[1] = 0.0;
+    theValues[2] = 1.0;
+    break;
+  case 2:
+    theValues[0] = std::nan("");
+    theValues[1] = 0.0;
+    theValues[2] = 1.0;
+    break;
+  case 3:
+    theValues[0] = HUGE_VAL;
+    theValues[1] = 0.0;
+    theValues[2] = 1.0;
+    break;
+  default:
+    in.unit(theValues[0], theValues[1], theValues[2]);
+    break;
   }
 }
 
@@ -91,7 +136,8 @@ inline void jsonTriple(In& in, bool theIsDirection, double theValues[3])
 //! past the end and anywhere inside.
 inline std::string jsonFieldsText(In& in, const char* const* theNames, int theCount, int& thePos)
 {
-  static const char* const kPrefixes[] = {"", "", "", "{", "abc", ", ", "{\"gp_Ax\": {", "[", "\"Location\": [1, 2, 3], "};
+  static const char* const kPrefixes[] = {
+      "", "", "", "{", "abc", ", ", "{\"gp_Ax\": {", "[", "\"Location\": [1, 2, 3], "};
   const std::string aPrefix = kPrefixes[in.pick(static_cast<int>(sizeof(kPrefixes) / sizeof(kPrefixes[0])))];
   const int aDamaged = in.pick(3) == 0 ? in.pick(theCount) : -1;
   std::string aText = aPrefix;
@@ -116,31 +162,47 @@ inline std::string jsonFieldsText(In& in, const char* const* theNames, int theCo
   aText += kSuffixes[in.pick(static_cast<int>(sizeof(kSuffixes) / sizeof(kSuffixes[0])))];
   switch (in.pick(10))
   {
-    case 0: aText.resize(static_cast<std::size_t>(in.pick(static_cast<int>(aText.size()) + 1))); break;
-    case 1:
-      if (!aText.empty())
-      {
-        aText[static_cast<std::size_t>(in.pick(static_cast<int>(aText.size())))] = '\0';
-      }
-      break;
-    case 2:
-      if (!aText.empty())
-      {
-        aText.erase(static_cast<std::size_t>(in.pick(static_cast<int>(aText.size()))), 1);
-      }
-      break;
-    default: break;
+  case 0:
+    aText.resize(static_cast<std::size_t>(in.pick(static_cast<int>(aText.size()) + 1)));
+    break;
+  case 1:
+    if (!aText.empty())
+    {
+      aText[static_cast<std::size_t>(in.pick(static_cast<int>(aText.size())))] = '\0';
+    }
+    break;
+  case 2:
+    if (!aText.empty())
+    {
+      aText.erase(static_cast<std::size_t>(in.pick(static_cast<int>(aText.size()))), 1);
+    }
+    break;
+  default:
+    break;
   }
   thePos = static_cast<int>(aPrefix.size()) + 1;
   switch (in.pick(12))
   {
-    case 0: thePos = 0; break;
-    case 1: thePos = -1; break;
-    case 2: thePos = static_cast<int>(aText.size()); break;
-    case 3: thePos = static_cast<int>(aText.size()) + 1; break;
-    case 4: thePos = 1 + in.pick(static_cast<int>(aText.size()) + 2); break;
-    case 5: thePos = 1; break;
-    default: break;
+  case 0:
+    thePos = 0;
+    break;
+  case 1:
+    thePos = -1;
+    break;
+  case 2:
+    thePos = static_cast<int>(aText.size());
+    break;
+  case 3:
+    thePos = static_cast<int>(aText.size()) + 1;
+    break;
+  case 4:
+    thePos = 1 + in.pick(static_cast<int>(aText.size()) + 2);
+    break;
+  case 5:
+    thePos = 1;
+    break;
+  default:
+    break;
   }
   return aText;
 }
@@ -150,11 +212,20 @@ inline void jsonFormat(In& in, std::ostream& theStream)
 {
   switch (in.pick(6))
   {
-    case 0: theStream << std::setprecision(17); break;
-    case 1: theStream << std::setprecision(3); break;
-    case 2: theStream << std::scientific; break;
-    case 3: theStream << std::hexfloat; break;
-    default: break;
+  case 0:
+    theStream << std::setprecision(17);
+    break;
+  case 1:
+    theStream << std::setprecision(3);
+    break;
+  case 2:
+    theStream << std::scientific;
+    break;
+  case 3:
+    theStream << std::hexfloat;
+    break;
+  default:
+    break;
   }
   if (in.pick(5) == 0)
   {
@@ -178,26 +249,38 @@ inline std::string jsonExact(double theValue)
 //! truncated, malformed values, a NUL inside.
 inline std::string recordText(In& in, const std::string& theName)
 {
-  const std::string aGood = "\"" + theName + "\": [" + jsonExact(in.real()) + ", " + jsonExact(in.real()) + ", "
-                          + jsonExact(in.real()) + "]";
+  const std::string aGood =
+      "\"" + theName + "\": [" + jsonExact(in.real()) + ", " + jsonExact(in.real()) + ", " + jsonExact(in.real()) + "]";
   switch (in.pick(12))
   {
-    case 0: return ", " + aGood;
-    case 1: return "\"gp_XYZ\": [1, 2, 3]";
-    case 2: return aGood.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aGood.size()) + 1)));
-    case 3: return "\"" + theName + "\": [1, 2]";
-    case 4: return "\"" + theName + "\": [1,2,3]";
-    case 5: return "\"" + theName + "\": [abc, 2, 3]";
-    case 6: return "\"" + theName + "\": [, 2, 3]";
-    case 7: return "\"" + theName + "\": [0x1p-3, inf, -nan] tail";
-    case 8: return "\"gp_XYZ\": [1, 2, 3], " + aGood;
-    case 9: {
-      std::string aCut = "\"" + theName + "\": [1, 2";
-      aCut.push_back('\0');
-      return aCut + ", 3]";
-    }
-    case 10: return "\"" + theName + "\": [ 1e400,  -1e-400, 2]]";
-    default: return aGood;
+  case 0:
+    return ", " + aGood;
+  case 1:
+    return "\"gp_XYZ\": [1, 2, 3]";
+  case 2:
+    return aGood.substr(0, static_cast<size_t>(in.pick(static_cast<int>(aGood.size()) + 1)));
+  case 3:
+    return "\"" + theName + "\": [1, 2]";
+  case 4:
+    return "\"" + theName + "\": [1,2,3]";
+  case 5:
+    return "\"" + theName + "\": [abc, 2, 3]";
+  case 6:
+    return "\"" + theName + "\": [, 2, 3]";
+  case 7:
+    return "\"" + theName + "\": [0x1p-3, inf, -nan] tail";
+  case 8:
+    return "\"gp_XYZ\": [1, 2, 3], " + aGood;
+  case 9:
+  {
+    std::string aCut = "\"" + theName + "\": [1, 2";
+    aCut.push_back('\0');
+    return aCut + ", 3]";
+  }
+  case 10:
+    return "\"" + theName + "\": [ 1e400,  -1e-400, 2]]";
+  default:
+    return aGood;
   }
 }
 
@@ -208,13 +291,17 @@ inline int recordPos(In& in, const std::string& theText)
   const int aLength = static_cast<int>(theText.size());
   switch (in.pick(8))
   {
-    case 0: return in.pick(2) == 0 ? 0 : -1;
-    case 1: return aLength + in.pick(2);
-    case 2: return 1 + in.pick(aLength + 2);
-    default: {
-      const std::string::size_type aSecond = theText.find(", \"", 1);
-      return (aSecond != std::string::npos && in.flag()) ? static_cast<int>(aSecond) + 1 : 1;
-    }
+  case 0:
+    return in.pick(2) == 0 ? 0 : -1;
+  case 1:
+    return aLength + in.pick(2);
+  case 2:
+    return 1 + in.pick(aLength + 2);
+  default:
+  {
+    const std::string::size_type aSecond = theText.find(", \"", 1);
+    return (aSecond != std::string::npos && in.flag()) ? static_cast<int>(aSecond) + 1 : 1;
+  }
   }
 }
 
@@ -256,8 +343,7 @@ void readFromText(cmp::In& in, cmp::Out& out, Object theA, const char* const* th
 
 //! Dumps theA into streams of every kind: output-only, string streams holding text already (some of
 //! it read, some behind a NUL), a failed one; twice sometimes. Emits the text and the read position.
-template <class Object>
-void dumpIntoStreams(cmp::In& in, cmp::Out& out, const Object& theA)
+template <class Object> void dumpIntoStreams(cmp::In& in, cmp::Out& out, const Object& theA)
 {
   const int aKind = in.pick(11);
   const int aDepth = in.pick(3) == 0 ? in.integer() : -1;
@@ -276,20 +362,37 @@ void dumpIntoStreams(cmp::In& in, cmp::Out& out, const Object& theA)
   std::stringstream aStream;
   switch (aKind)
   {
-    case 2: aStream << "{"; break;
-    case 3: aStream << "abc"; break;
-    case 4: aStream << "x, "; break;
-    case 5: {
-      aStream << "abcdef";
-      char aSkip[8];
-      aStream.read(aSkip, static_cast<std::streamsize>(1 + in.pick(6)));
-      break;
-    }
-    case 6: aStream.write("ab\0cd", 5); break;
-    case 7: aStream << "{\"a\": 1"; break;
-    case 8: aStream << "abc"; aStream.setstate(std::ios::failbit); break;
-    case 9: aStream << "}"; break;
-    default: break;
+  case 2:
+    aStream << "{";
+    break;
+  case 3:
+    aStream << "abc";
+    break;
+  case 4:
+    aStream << "x, ";
+    break;
+  case 5:
+  {
+    aStream << "abcdef";
+    char aSkip[8];
+    aStream.read(aSkip, static_cast<std::streamsize>(1 + in.pick(6)));
+    break;
+  }
+  case 6:
+    aStream.write("ab\0cd", 5);
+    break;
+  case 7:
+    aStream << "{\"a\": 1";
+    break;
+  case 8:
+    aStream << "abc";
+    aStream.setstate(std::ios::failbit);
+    break;
+  case 9:
+    aStream << "}";
+    break;
+  default:
+    break;
   }
   cmp::jsonFormat(in, aStream);
   theA.DumpJson(aStream, aDepth);
@@ -306,8 +409,7 @@ void dumpIntoStreams(cmp::In& in, cmp::Out& out, const Object& theA)
 }
 
 //! DumpJson into a string stream, then InitFromJson of the same text into a default object.
-template <class Object>
-void roundTrip(cmp::In& in, cmp::Out& out, const Object& theA)
+template <class Object> void roundTrip(cmp::In& in, cmp::Out& out, const Object& theA)
 {
   std::stringstream aStream;
   const bool hasBrace = in.flag();
@@ -317,9 +419,14 @@ void roundTrip(cmp::In& in, cmp::Out& out, const Object& theA)
   }
   switch (in.pick(4))
   {
-    case 0: aStream << std::setprecision(17); break;
-    case 1: aStream << std::hexfloat; break;
-    default: break;
+  case 0:
+    aStream << std::setprecision(17);
+    break;
+  case 1:
+    aStream << std::hexfloat;
+    break;
+  default:
+    break;
   }
   theA.DumpJson(aStream);
   const std::string aText = aStream.str();
@@ -346,8 +453,7 @@ void roundTrip(cmp::In& in, cmp::Out& out, const Object& theA)
 
 //! Writes theV's one-record JSON into a string stream (after a prefix, at a precision, twice) and
 //! into an output-only stream theOutDumps times; emits both texts.
-template <class Vector>
-void dumpEverywhere(cmp::In& in, cmp::Out& out, const Vector& theV, int theOutDumps)
+template <class Vector> void dumpEverywhere(cmp::In& in, cmp::Out& out, const Vector& theV, int theOutDumps)
 {
   static const char* const kPrefixes[] = {"", "{", "x", ", ", "\"a\": 1"};
   const char* aPrefix = kPrefixes[in.pick(5)];
@@ -371,8 +477,7 @@ void dumpEverywhere(cmp::In& in, cmp::Out& out, const Vector& theV, int theOutDu
 //! Reads a one-record text (cmp::recordText with theName, from cmp::recordPos) into theTarget, the
 //! stream's read position sometimes moved on (it does not matter: the whole buffer is read); emits
 //! the result, the object and the position, also after a Standard_Failure.
-template <class Vector>
-void readRecord(cmp::In& in, cmp::Out& out, const std::string& theName, Vector theTarget)
+template <class Vector> void readRecord(cmp::In& in, cmp::Out& out, const std::string& theName, Vector theTarget)
 {
   const std::string aText = cmp::recordText(in, theName);
   int aPos = cmp::recordPos(in, aText);

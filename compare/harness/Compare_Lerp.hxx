@@ -24,10 +24,14 @@ inline double lerpParam(cmp::In& in)
 {
   switch (in.pick(5))
   {
-    case 0: return 0.0;
-    case 1: return 1.0;
-    case 2: return in.real();
-    default: return in.unitInterval();
+  case 0:
+    return 0.0;
+  case 1:
+    return 1.0;
+  case 2:
+    return in.real();
+  default:
+    return in.unitInterval();
   }
 }
 
@@ -38,17 +42,22 @@ inline void lerpEnds(cmp::In& in, gp_Quaternion& theStart, gp_Quaternion& theEnd
   theStart = lerpQuat(in);
   switch (in.pick(4))
   {
-    case 0: theEnd = theStart; break;
-    case 1: {
-      const double aHair = (in.flag() ? 1e-3 : 1e-9) * (in.flag() ? 1.0 : -1.0);
-      theEnd = gp_Quaternion(theStart.X() + aHair, theStart.Y(), theStart.Z() - aHair, theStart.W());
-      if (in.flag())
-      {
-        theEnd = -theEnd;
-      }
-      break;
+  case 0:
+    theEnd = theStart;
+    break;
+  case 1:
+  {
+    const double aHair = (in.flag() ? 1e-3 : 1e-9) * (in.flag() ? 1.0 : -1.0);
+    theEnd = gp_Quaternion(theStart.X() + aHair, theStart.Y(), theStart.Z() - aHair, theStart.W());
+    if (in.flag())
+    {
+      theEnd = -theEnd;
     }
-    default: theEnd = lerpQuat(in); break;
+    break;
+  }
+  default:
+    theEnd = lerpQuat(in);
+    break;
   }
 }
 

@@ -69,9 +69,8 @@ std::vector<Scenario>& registry()
   return aCases;
 }
 
-Registrar::Registrar(int theSide, const char* theClass, const char* theMember, const char* theFamily,
-                     int theCases, std::uint64_t theMaxUlp, CaseBody theBody, SideRunner theRunner,
-                     const char* theFile, int theLine)
+Registrar::Registrar(int theSide, const char* theClass, const char* theMember, const char* theFamily, int theCases,
+                     std::uint64_t theMaxUlp, CaseBody theBody, SideRunner theRunner, const char* theFile, int theLine)
 {
   Scenario aCase;
   aCase.side = theSide;
@@ -98,8 +97,8 @@ std::vector<Pair> pairedCases(std::vector<std::string>& theProblems)
     const Scenario*& aSlot = aCase.side == 0 ? aPair.occt : aPair.clone;
     if (aSlot != nullptr)
     {
-      theProblems.push_back("case registered twice: " + aKey + " (" + aCase.file + ":" +
-                            std::to_string(aCase.line) + ")");
+      theProblems.push_back("case registered twice: " + aKey + " (" + aCase.file + ":" + std::to_string(aCase.line) +
+                            ")");
       continue;
     }
     if (aPair.occt == nullptr && aPair.clone == nullptr)
@@ -131,7 +130,8 @@ std::uint64_t ulpDistance(double theA, double theB)
     return (aNanA && aNanB) ? 0 : UINT64_MAX;
   }
   // Map the bits onto a line where neighbouring doubles are neighbouring integers (-0 next to +0).
-  const auto anOrdered = [](double theValue) -> std::int64_t {
+  const auto anOrdered = [](double theValue) -> std::int64_t
+  {
     const std::uint64_t aBits = bitsOf(theValue);
     return (aBits >> 63) != 0 ? -static_cast<std::int64_t>(aBits & 0x7fffffffffffffffULL) - 1
                               : static_cast<std::int64_t>(aBits);
@@ -237,8 +237,7 @@ CaseResult runPair(const Pair& thePair)
       {
         aResult.firstFailures.push_back("call " + std::to_string(aCall) + ": " + aDiff.detail +
                                         "\n    OCCT:  " + anOutOcct.outcome + " " + describeValues(anOutOcct.values) +
-                                        "\n    clone: " + anOutClone.outcome + " " +
-                                        describeValues(anOutClone.values));
+                                        "\n    clone: " + anOutClone.outcome + " " + describeValues(anOutClone.values));
       }
     }
   }
@@ -247,7 +246,8 @@ CaseResult runPair(const Pair& thePair)
 
 std::uint64_t suiteSeed()
 {
-  static const std::uint64_t aSeed = [] {
+  static const std::uint64_t aSeed = []
+  {
     const char* anOverride = std::getenv("TKML_COMPARE_SEED");
     return anOverride != nullptr ? std::strtoull(anOverride, nullptr, 0) : 20261213ULL;
   }();

@@ -18,29 +18,34 @@
 #include "harness/Compare_Types.hxx"
 
 #if defined(CMP_SIDE_OCCT) == defined(CMP_SIDE_CLONE)
-  #error "compile a comparison file with exactly one of CMP_SIDE_OCCT and CMP_SIDE_CLONE"
+#error "compile a comparison file with exactly one of CMP_SIDE_OCCT and CMP_SIDE_CLONE"
 #endif
 
 #if defined(CMP_SIDE_OCCT)
-  #define CMP_SIDE_NS occt_side
-  #define CMP_SIDE_INDEX 0
-  #define CMP_SIDE_BEGIN namespace occt_side {
+#define CMP_SIDE_NS occt_side
+#define CMP_SIDE_INDEX 0
+#define CMP_SIDE_BEGIN                                                                                                 \
+  namespace occt_side                                                                                                  \
+  {
 #else
-  #if !defined(TKMATHLITE_NAMESPACE)
-    #error "the clone side needs TKMATHLITE_NAMESPACE"
-  #endif
-  #define CMP_SIDE_NS clone_side
-  #define CMP_SIDE_INDEX 1
-  #define CMP_SIDE_BEGIN namespace clone_side { using namespace ::TKMATHLITE_NAMESPACE;
+#if !defined(TKMATHLITE_NAMESPACE)
+#error "the clone side needs TKMATHLITE_NAMESPACE"
+#endif
+#define CMP_SIDE_NS clone_side
+#define CMP_SIDE_INDEX 1
+#define CMP_SIDE_BEGIN                                                                                                 \
+  namespace clone_side                                                                                                 \
+  {                                                                                                                    \
+  using namespace ::TKMATHLITE_NAMESPACE;
 #endif
 #define CMP_SIDE_END }
 
 //! 1 when the user-side code of this build has the header-inline index checks compiled out (No_Exception or
 //! No_Standard_OutOfRange, see TKMATHLITE_COMPARE_USER_DEFINES), else 0.
 #if defined(No_Exception) || defined(No_Standard_OutOfRange)
-  #define CMP_INDEX_CHECKS_OFF 1
+#define CMP_INDEX_CHECKS_OFF 1
 #else
-  #define CMP_INDEX_CHECKS_OFF 0
+#define CMP_INDEX_CHECKS_OFF 0
 #endif
 
 namespace CMP_SIDE_NS
@@ -106,19 +111,17 @@ inline void runOnThisSide(cmp::CaseBody theBody, cmp::In& theIn, cmp::Out& theOu
 #define CMP_CAT(a, b) CMP_CAT_(a, b)
 
 //! A comparison case with a tolerance; only for a case whose comment says why bits cannot match.
-#define CMP_CASE_TOL(theClass, theMember, theFamily, theCases, theMaxUlp)                                  \
-  static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in, ::cmp::Out & out);                              \
-  static const ::cmp::Registrar CMP_CAT(cmpRegistrar_, __LINE__)(                                         \
-      CMP_SIDE_INDEX, #theClass, theMember, #theFamily, theCases, theMaxUlp, &CMP_CAT(cmpCase_, __LINE__), \
-      &::CMP_SIDE_NS::runOnThisSide, __FILE__, __LINE__);                                                 \
+#define CMP_CASE_TOL(theClass, theMember, theFamily, theCases, theMaxUlp)                                              \
+  static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in, ::cmp::Out & out);                                           \
+  static const ::cmp::Registrar CMP_CAT(cmpRegistrar_, __LINE__)(CMP_SIDE_INDEX, #theClass, theMember, #theFamily,     \
+                                                                 theCases, theMaxUlp, &CMP_CAT(cmpCase_, __LINE__),    \
+                                                                 &::CMP_SIDE_NS::runOnThisSide, __FILE__, __LINE__);   \
   static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in, ::cmp::Out & out)
 
 //! A comparison case of theCases calls, bit for bit.
-#define CMP_CASE_N(theClass, theMember, theFamily, theCases) \
-  CMP_CASE_TOL(theClass, theMember, theFamily, theCases, 0)
+#define CMP_CASE_N(theClass, theMember, theFamily, theCases) CMP_CASE_TOL(theClass, theMember, theFamily, theCases, 0)
 
 //! A comparison case of cmp::kDefaultCases calls, bit for bit.
-#define CMP_CASE(theClass, theMember, theFamily) \
-  CMP_CASE_TOL(theClass, theMember, theFamily, ::cmp::kDefaultCases, 0)
+#define CMP_CASE(theClass, theMember, theFamily) CMP_CASE_TOL(theClass, theMember, theFamily, ::cmp::kDefaultCases, 0)
 
 #endif

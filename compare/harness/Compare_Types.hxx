@@ -17,7 +17,7 @@ const int kDefaultCases = 2000;
 struct Out
 {
   std::vector<double> values;
-  std::string textOut;           //!< every piece given to text(), one per line
+  std::string textOut;          //!< every piece given to text(), one per line
   std::string outcome = "none"; //!< "none", or the class name of the exception that escaped
 
   void put(double theValue) { values.push_back(theValue); }

@@ -40,7 +40,8 @@ int main()
   printPoint("handle tip", gp_Pnt(45.0, -20.0, 210.0).Transformed(aPlacement));
 
   // Back again: the inverse placement gives the local coordinates.
-  printPoint("handle tip, local", gp_Pnt(45.0, -20.0, 210.0).Transformed(aPlacement).Transformed(aPlacement.Inverted()));
+  printPoint("handle tip, local",
+             gp_Pnt(45.0, -20.0, 210.0).Transformed(aPlacement).Transformed(aPlacement.Inverted()));
 
   // The rotation part read back as yaw, pitch, roll and as axis and angle.
   const gp_Quaternion aBack = aPlacement.GetRotation();

@@ -20,29 +20,29 @@ constexpr int kExactWidth = 24;
 //! What %.<p>g adds to p digits at most: sign, decimal point, "e-308".
 constexpr int kDigitsOverhead = 7;
 
-void appendChars(std::string& theOut, const char* theText, std::size_t theLength)
-{
-  theOut.append(theText, theLength);
-}
+void appendChars(std::string& theOut, const char* theText, std::size_t theLength) { theOut.append(theText, theLength); }
 
 std::size_t writeNumber(char* theBuffer, std::size_t theSize, double theValue, const NumberStyle& theStyle)
 {
   switch (theStyle.notation)
   {
-    case NumberStyle::Notation::Hex: {
-      const int aLength = std::snprintf(theBuffer, theSize, "%a", theValue);
-      return aLength > 0 ? static_cast<std::size_t>(aLength) : 0;
-    }
-    case NumberStyle::Notation::Shortest: {
-      const std::to_chars_result aResult = std::to_chars(theBuffer, theBuffer + theSize, theValue);
-      return static_cast<std::size_t>(aResult.ptr - theBuffer);
-    }
-    case NumberStyle::Notation::Digits: {
-      // The same text as printf's %.<digits>g.
-      const std::to_chars_result aResult =
+  case NumberStyle::Notation::Hex:
+  {
+    const int aLength = std::snprintf(theBuffer, theSize, "%a", theValue);
+    return aLength > 0 ? static_cast<std::size_t>(aLength) : 0;
+  }
+  case NumberStyle::Notation::Shortest:
+  {
+    const std::to_chars_result aResult = std::to_chars(theBuffer, theBuffer + theSize, theValue);
+    return static_cast<std::size_t>(aResult.ptr - theBuffer);
+  }
+  case NumberStyle::Notation::Digits:
+  {
+    // The same text as printf's %.<digits>g.
+    const std::to_chars_result aResult =
         std::to_chars(theBuffer, theBuffer + theSize, theValue, std::chars_format::general, theStyle.digits);
-      return static_cast<std::size_t>(aResult.ptr - theBuffer);
-    }
+    return static_cast<std::size_t>(aResult.ptr - theBuffer);
+  }
   }
   return 0;
 }
@@ -79,11 +79,16 @@ std::string blockLabel(const Form& theForm, bool theDegrees)
 {
   switch (theForm.kind)
   {
-    case Kind::Quat: return "quat (x y z w)";
-    case Kind::QuatWxyz: return "quat-wxyz (w x y z)";
-    case Kind::Matrix: return "matrix (rows)";
-    case Kind::AxisAngle: return "axis-angle (x y z " + unitName(theDegrees) + ")";
-    case Kind::Euler: return formName(theForm) + " (" + unitName(theDegrees) + ")";
+  case Kind::Quat:
+    return "quat (x y z w)";
+  case Kind::QuatWxyz:
+    return "quat-wxyz (w x y z)";
+  case Kind::Matrix:
+    return "matrix (rows)";
+  case Kind::AxisAngle:
+    return "axis-angle (x y z " + unitName(theDegrees) + ")";
+  case Kind::Euler:
+    return formName(theForm) + " (" + unitName(theDegrees) + ")";
   }
   return "?";
 }
@@ -154,7 +159,7 @@ void formatLine(std::string& theOut, const Record& theRecord, const OutputSettin
   }
   // Every form but the Euler ones under its own key, then all Euler forms in one "euler" object
   // keyed by the sequence name (JSON members are unordered, so the split changes nothing for a reader).
-  int anOffset     = 0;
+  int anOffset = 0;
   int anEulerCount = 0;
   for (const Form& aForm : theSettings.forms)
   {
@@ -162,38 +167,38 @@ void formatLine(std::string& theOut, const Record& theRecord, const OutputSettin
     anOffset += fieldCount(aForm.kind);
     switch (aForm.kind)
     {
-      case Kind::Quat:
-        theOut += "\"quat\":";
-        appendJsonArray(theOut, aFormValues, 4, theSettings.style);
-        theOut += ',';
-        break;
-      case Kind::QuatWxyz:
-        theOut += "\"quat_wxyz\":";
-        appendJsonArray(theOut, aFormValues, 4, theSettings.style);
-        theOut += ',';
-        break;
-      case Kind::Matrix:
-        theOut += "\"matrix\":[";
-        for (int aRow = 0; aRow < 3; ++aRow)
+    case Kind::Quat:
+      theOut += "\"quat\":";
+      appendJsonArray(theOut, aFormValues, 4, theSettings.style);
+      theOut += ',';
+      break;
+    case Kind::QuatWxyz:
+      theOut += "\"quat_wxyz\":";
+      appendJsonArray(theOut, aFormValues, 4, theSettings.style);
+      theOut += ',';
+      break;
+    case Kind::Matrix:
+      theOut += "\"matrix\":[";
+      for (int aRow = 0; aRow < 3; ++aRow)
+      {
+        if (aRow > 0)
         {
-          if (aRow > 0)
-          {
-            theOut += ',';
-          }
-          appendJsonArray(theOut, aFormValues + 3 * aRow, 3, theSettings.style);
+          theOut += ',';
         }
-        theOut += "],";
-        break;
-      case Kind::AxisAngle:
-        theOut += "\"axis_angle\":{\"axis\":";
-        appendJsonArray(theOut, aFormValues, 3, theSettings.style);
-        theOut += ",\"angle\":";
-        appendNumber(theOut, aFormValues[3], theSettings.style, true);
-        theOut += "},";
-        break;
-      case Kind::Euler:
-        ++anEulerCount;
-        break;
+        appendJsonArray(theOut, aFormValues + 3 * aRow, 3, theSettings.style);
+      }
+      theOut += "],";
+      break;
+    case Kind::AxisAngle:
+      theOut += "\"axis_angle\":{\"axis\":";
+      appendJsonArray(theOut, aFormValues, 3, theSettings.style);
+      theOut += ",\"angle\":";
+      appendNumber(theOut, aFormValues[3], theSettings.style, true);
+      theOut += "},";
+      break;
+    case Kind::Euler:
+      ++anEulerCount;
+      break;
     }
   }
   if (anEulerCount > 0)
@@ -227,11 +232,11 @@ void formatBlock(std::string& theOut, const Record& theRecord, const OutputSetti
   {
     aLabelWidth = std::max(aLabelWidth, blockLabel(aForm, theSettings.degrees).size());
   }
-  const int     aWidth  = numberWidth(theSettings.style);
+  const int aWidth = numberWidth(theSettings.style);
   const double* aValues = theRecord.values;
   for (const Form& aForm : theSettings.forms)
   {
-    const int aCount   = fieldCount(aForm.kind);
+    const int aCount = fieldCount(aForm.kind);
     const int aPerLine = aForm.kind == Kind::Matrix ? 3 : aCount;
     for (int aFirst = 0; aFirst < aCount; aFirst += aPerLine)
     {
@@ -256,7 +261,8 @@ void formatHeader(std::string& theOut, const OutputSettings& theSettings)
   bool isFirst = true;
   for (const Form& aForm : theSettings.forms)
   {
-    const std::string aPrefix = aForm.kind == Kind::Euler ? std::string(sequenceName(aForm.sequence)) + "." : std::string();
+    const std::string aPrefix =
+        aForm.kind == Kind::Euler ? std::string(sequenceName(aForm.sequence)) + "." : std::string();
     for (int anIndex = 0; anIndex < fieldCount(aForm.kind); ++anIndex)
     {
       std::string aName = aPrefix + fieldName(aForm.kind, anIndex);

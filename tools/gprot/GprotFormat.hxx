@@ -20,7 +20,7 @@ struct NumberStyle
     Hex       //!< printf's %a, exact (in JSON, a string)
   };
   Notation notation = Notation::Digits;
-  int      digits   = 12;
+  int digits = 12;
 };
 
 //! Appends theValue to theOut. In JSON a non-finite value is null and a %a value is a quoted string.
@@ -32,10 +32,10 @@ int numberWidth(const NumberStyle& theStyle);
 //! What to print for each rotation, and how.
 struct OutputSettings
 {
-  std::vector<Form> forms;            //!< in the order asked for
-  NumberStyle       style;
-  bool              json    = false;
-  bool              degrees = false;
+  std::vector<Form> forms; //!< in the order asked for
+  NumberStyle style;
+  bool json = false;
+  bool degrees = false;
 };
 
 //! One record ready to print: the values of every requested form, in order.

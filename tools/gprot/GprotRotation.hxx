@@ -25,8 +25,8 @@ enum class Kind
 //! A rotation form: a kind, and for Kind::Euler the sequence.
 struct Form
 {
-  Kind              kind     = Kind::Quat;
-  gp_EulerSequence  sequence = gp_EulerAngles;
+  Kind kind = Kind::Quat;
+  gp_EulerSequence sequence = gp_EulerAngles;
 };
 
 //! Number of gp_EulerSequence values (gp_EulerAngles .. gp_Intrinsic_ZYZ, in enum order).
@@ -65,33 +65,27 @@ constexpr double kDefaultOrthoTolerance = 2.0e-6;
 //! How input values are read.
 struct InputSettings
 {
-  bool   degrees        = false;                 //!< angles in degrees (else radians)
+  bool degrees = false;                           //!< angles in degrees (else radians)
   double orthoTolerance = kDefaultOrthoTolerance; //!< for matrix input
 };
 
 //! Why an input was refused: the 1-based fields concerned (0 = the record as a whole) and a message.
 struct InputError
 {
-  int         firstField = 0;
-  int         lastField  = 0;
+  int firstField = 0;
+  int lastField = 0;
   std::string message;
 };
 
 //! Builds the rotation from theValues (fieldCount(theForm.kind) finite numbers). False, with
 //! theError filled in, when they do not describe a rotation (zero axis or quaternion, a matrix that
 //! is not orthonormal within the tolerance, or one with a negative determinant).
-bool toQuaternion(const Form&          theForm,
-                  const double*        theValues,
-                  const InputSettings& theSettings,
-                  gp_Quaternion&       theRotation,
-                  InputError&          theError);
+bool toQuaternion(const Form& theForm, const double* theValues, const InputSettings& theSettings,
+                  gp_Quaternion& theRotation, InputError& theError);
 
 //! Writes the rotation in theForm into theValues (fieldCount(theForm.kind) numbers); angles in degrees
 //! when theDegrees.
-void fromQuaternion(const gp_Quaternion& theRotation,
-                    const Form&          theForm,
-                    bool                 theDegrees,
-                    double*              theValues);
+void fromQuaternion(const gp_Quaternion& theRotation, const Form& theForm, bool theDegrees, double* theValues);
 
 //! Degrees to radians and back, as Python's math.radians / math.degrees compute them.
 inline double toRadians(double theDegrees) { return theDegrees * (M_PI / 180.0); }

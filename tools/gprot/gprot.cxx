@@ -19,7 +19,7 @@
 #include <vector>
 
 #ifndef GPROT_VERSION
-  #define GPROT_VERSION "unknown"
+#define GPROT_VERSION "unknown"
 #endif
 
 namespace
@@ -30,10 +30,10 @@ using namespace gprot;
 //! Exit codes (documented in gprot(1), EXIT STATUS).
 enum ExitCode
 {
-  kExitOk       = 0, //!< every rotation converted
+  kExitOk = 0,       //!< every rotation converted
   kExitBadInput = 1, //!< a rotation could not be read or is not a rotation
-  kExitUsage    = 2, //!< the command line is wrong
-  kExitIo       = 3  //!< reading standard input or writing standard output failed
+  kExitUsage = 2,    //!< the command line is wrong
+  kExitIo = 3        //!< reading standard input or writing standard output failed
 };
 
 //! Input lines longer than this are refused (constant memory whatever the input).
@@ -46,65 +46,65 @@ constexpr long long kProgressStride = 8192;
 constexpr double kProgressInterval = 1.0;
 
 const char* const kUsage =
-  "usage: gprot --from FORM [--to FORMS] [options] [VALUES...]\n"
-  "\n"
-  "Converts a rotation between quaternion, 3x3 matrix, axis-angle and the 26 Euler-angle\n"
-  "conventions of OCCT's gp_EulerSequence, with the bits OCCT 7.6.3's gp_Quaternion gives.\n"
-  "With VALUES, converts that one rotation; without, reads one rotation per line from\n"
-  "standard input and writes one line per rotation.\n"
-  "\n"
-  "Forms (FORM, and the comma-separated list FORMS):\n"
-  "  quat              x y z w (the order of gp_Quaternion(x, y, z, w)); any non-zero length\n"
-  "  quat-wxyz         w x y z\n"
-  "  matrix            m11 m12 m13 m21 m22 m23 m31 m32 m33 (row by row); must be a rotation,\n"
-  "                    see --tol\n"
-  "  axis-angle        x y z angle (any non-zero axis length)\n"
-  "  euler:SEQ         alpha beta gamma, as gp_Quaternion::SetEulerAngles(SEQ, alpha, beta, gamma);\n"
-  "                    SEQ is a gp_EulerSequence name, with or without gp_, any case:\n"
-  "                    gp_EulerAngles, gp_YawPitchRoll, gp_Extrinsic_XYZ ... gp_Intrinsic_ZYZ\n"
-  "                    (gprot --list-sequences); \"euler:\" may be left out\n"
-  "  euler:all         (output only) all 26 sequences, in enum order\n"
-  "  all               (output only) quat,matrix,axis-angle,euler:all (the default --to)\n"
-  "\n"
-  "Options:\n"
-  "  --from FORM       the form of the input (required)\n"
-  "  --to FORMS        the forms to print, in this order (default: all)\n"
-  "  --deg, --rad      angles in degrees or radians, input and output (default: radians)\n"
-  "  --json            one JSON object per rotation and line (default: aligned text)\n"
-  "  --digits N        N significant digits, 1..17 (text default 12; JSON default: the\n"
-  "                    shortest decimal that reads back to the same double)\n"
-  "  --exact           17 significant digits (%.17g): reads back to the same double\n"
-  "  --hex             C99 hexadecimal floating point (%a), exact; JSON gets strings\n"
-  "  --tol T           matrix input: largest accepted entry of |M^T M - I| (default 2e-6)\n"
-  "  --header          text batch output: first a '#' line naming the columns\n"
-  "  --keep-going      batch: report a bad line on stderr, skip it and go on (exit 1 at the end)\n"
-  "  --progress        batch: lines done and lines per second on stderr, once a second\n"
-  "  --list-sequences  print the 26 sequence names and exit\n"
-  "  --help, --version\n"
-  "\n"
-  "Numbers are separated by blanks or commas and may be decimal or %a hexadecimal; in batch\n"
-  "input, '#' starts a comment and blank lines are skipped. A bad value is reported on stderr\n"
-  "with its line and field, and no partial line is written. Exit status: 0 ok, 1 bad input,\n"
-  "2 bad command line, 3 I/O error.\n"
-  "\n"
-  "Examples:\n"
-  "  gprot --from axis-angle 1 0 0 90 --deg --to matrix,euler:gp_YawPitchRoll\n"
-  "  gprot --from YawPitchRoll --deg --to quat --json 30 0 0\n"
-  "  gprot --from matrix --to axis-angle --deg < matrices.txt > axes.txt\n"
-  "\n"
-  "See gprot(1).\n";
+    "usage: gprot --from FORM [--to FORMS] [options] [VALUES...]\n"
+    "\n"
+    "Converts a rotation between quaternion, 3x3 matrix, axis-angle and the 26 Euler-angle\n"
+    "conventions of OCCT's gp_EulerSequence, with the bits OCCT 7.6.3's gp_Quaternion gives.\n"
+    "With VALUES, converts that one rotation; without, reads one rotation per line from\n"
+    "standard input and writes one line per rotation.\n"
+    "\n"
+    "Forms (FORM, and the comma-separated list FORMS):\n"
+    "  quat              x y z w (the order of gp_Quaternion(x, y, z, w)); any non-zero length\n"
+    "  quat-wxyz         w x y z\n"
+    "  matrix            m11 m12 m13 m21 m22 m23 m31 m32 m33 (row by row); must be a rotation,\n"
+    "                    see --tol\n"
+    "  axis-angle        x y z angle (any non-zero axis length)\n"
+    "  euler:SEQ         alpha beta gamma, as gp_Quaternion::SetEulerAngles(SEQ, alpha, beta, gamma);\n"
+    "                    SEQ is a gp_EulerSequence name, with or without gp_, any case:\n"
+    "                    gp_EulerAngles, gp_YawPitchRoll, gp_Extrinsic_XYZ ... gp_Intrinsic_ZYZ\n"
+    "                    (gprot --list-sequences); \"euler:\" may be left out\n"
+    "  euler:all         (output only) all 26 sequences, in enum order\n"
+    "  all               (output only) quat,matrix,axis-angle,euler:all (the default --to)\n"
+    "\n"
+    "Options:\n"
+    "  --from FORM       the form of the input (required)\n"
+    "  --to FORMS        the forms to print, in this order (default: all)\n"
+    "  --deg, --rad      angles in degrees or radians, input and output (default: radians)\n"
+    "  --json            one JSON object per rotation and line (default: aligned text)\n"
+    "  --digits N        N significant digits, 1..17 (text default 12; JSON default: the\n"
+    "                    shortest decimal that reads back to the same double)\n"
+    "  --exact           17 significant digits (%.17g): reads back to the same double\n"
+    "  --hex             C99 hexadecimal floating point (%a), exact; JSON gets strings\n"
+    "  --tol T           matrix input: largest accepted entry of |M^T M - I| (default 2e-6)\n"
+    "  --header          text batch output: first a '#' line naming the columns\n"
+    "  --keep-going      batch: report a bad line on stderr, skip it and go on (exit 1 at the end)\n"
+    "  --progress        batch: lines done and lines per second on stderr, once a second\n"
+    "  --list-sequences  print the 26 sequence names and exit\n"
+    "  --help, --version\n"
+    "\n"
+    "Numbers are separated by blanks or commas and may be decimal or %a hexadecimal; in batch\n"
+    "input, '#' starts a comment and blank lines are skipped. A bad value is reported on stderr\n"
+    "with its line and field, and no partial line is written. Exit status: 0 ok, 1 bad input,\n"
+    "2 bad command line, 3 I/O error.\n"
+    "\n"
+    "Examples:\n"
+    "  gprot --from axis-angle 1 0 0 90 --deg --to matrix,euler:gp_YawPitchRoll\n"
+    "  gprot --from YawPitchRoll --deg --to quat --json 30 0 0\n"
+    "  gprot --from matrix --to axis-angle --deg < matrices.txt > axes.txt\n"
+    "\n"
+    "See gprot(1).\n";
 
 //! Everything the command line sets.
 struct Options
 {
-  Form                     from;
-  bool                     hasFrom = false;
-  OutputSettings           output;
-  InputSettings            input;
-  bool                     hasDigits   = false;
-  bool                     header      = false;
-  bool                     keepGoing   = false;
-  bool                     progress    = false;
+  Form from;
+  bool hasFrom = false;
+  OutputSettings output;
+  InputSettings input;
+  bool hasDigits = false;
+  bool header = false;
+  bool keepGoing = false;
+  bool progress = false;
   std::vector<std::string> values;
 };
 
@@ -131,7 +131,7 @@ void addAllEuler(std::vector<Form>& theForms)
   for (int anIndex = 0; anIndex < kSequenceCount; ++anIndex)
   {
     Form aForm;
-    aForm.kind     = Kind::Euler;
+    aForm.kind = Kind::Euler;
     aForm.sequence = static_cast<gp_EulerSequence>(anIndex);
     addForm(theForms, aForm);
   }
@@ -148,7 +148,7 @@ void parseToList(const std::string& theList, std::vector<Form>& theForms)
       anEnd = theList.size();
     }
     const std::string anItem = theList.substr(aStart, anEnd - aStart);
-    std::string       aLower = anItem;
+    std::string aLower = anItem;
     for (char& aChar : aLower)
     {
       aChar = static_cast<char>(std::tolower(static_cast<unsigned char>(aChar)));
@@ -174,7 +174,7 @@ void parseToList(const std::string& theList, std::vector<Form>& theForms)
     }
     else
     {
-      Form        aForm;
+      Form aForm;
       std::string anError;
       if (!parseForm(anItem, aForm, anError))
       {
@@ -199,7 +199,7 @@ bool looksLikeNumber(const char* theArg)
 Options parseCommandLine(int theArgc, char** theArgv)
 {
   Options anOptions;
-  bool    isValuesOnly = false;
+  bool isValuesOnly = false;
   std::string aToList = "all";
   for (int anIndex = 1; anIndex < theArgc; ++anIndex)
   {
@@ -210,15 +210,16 @@ Options parseCommandLine(int theArgc, char** theArgv)
       continue;
     }
     std::string aValue;
-    bool        hasInlineValue = false;
+    bool hasInlineValue = false;
     const std::size_t anEquals = anArg.find('=');
     if (anArg.compare(0, 2, "--") == 0 && anEquals != std::string::npos)
     {
-      aValue         = anArg.substr(anEquals + 1);
-      anArg          = anArg.substr(0, anEquals);
+      aValue = anArg.substr(anEquals + 1);
+      anArg = anArg.substr(0, anEquals);
       hasInlineValue = true;
     }
-    const auto aNextValue = [&]() -> std::string {
+    const auto aNextValue = [&]() -> std::string
+    {
       if (hasInlineValue)
       {
         return aValue;
@@ -284,32 +285,32 @@ Options parseCommandLine(int theArgc, char** theArgv)
     else if (anArg == "--digits")
     {
       const std::string aText = aNextValue();
-      char*             anEnd = nullptr;
-      const long        aDigits = std::strtol(aText.c_str(), &anEnd, 10);
+      char* anEnd = nullptr;
+      const long aDigits = std::strtol(aText.c_str(), &anEnd, 10);
       if (aText.empty() || *anEnd != '\0' || aDigits < 1 || aDigits > 17)
       {
         usageError("--digits: \"" + aText + "\" is not a whole number from 1 to 17");
       }
       anOptions.output.style.notation = NumberStyle::Notation::Digits;
-      anOptions.output.style.digits   = static_cast<int>(aDigits);
-      anOptions.hasDigits             = true;
+      anOptions.output.style.digits = static_cast<int>(aDigits);
+      anOptions.hasDigits = true;
     }
     else if (anArg == "--exact")
     {
       anOptions.output.style.notation = NumberStyle::Notation::Digits;
-      anOptions.output.style.digits   = 17;
-      anOptions.hasDigits             = true;
+      anOptions.output.style.digits = 17;
+      anOptions.hasDigits = true;
     }
     else if (anArg == "--hex")
     {
       anOptions.output.style.notation = NumberStyle::Notation::Hex;
-      anOptions.hasDigits             = true;
+      anOptions.hasDigits = true;
     }
     else if (anArg == "--tol")
     {
       const std::string aText = aNextValue();
-      char*             anEnd = nullptr;
-      const double      aTol  = std::strtod(aText.c_str(), &anEnd);
+      char* anEnd = nullptr;
+      const double aTol = std::strtod(aText.c_str(), &anEnd);
       if (aText.empty() || *anEnd != '\0' || !(aTol >= 0.0) || !std::isfinite(aTol))
       {
         usageError("--tol: \"" + aText + "\" is not a finite number >= 0");
@@ -359,8 +360,8 @@ void reportError(const Origin& theOrigin, const Form& theForm, const InputError&
   {
     if (theError.firstField == theError.lastField)
     {
-      aText += ", field " + std::to_string(theError.firstField) + " ("
-             + fieldName(theForm.kind, theError.firstField - 1) + ")";
+      aText += ", field " + std::to_string(theError.firstField) + " (" +
+               fieldName(theForm.kind, theError.firstField - 1) + ")";
     }
     else
     {
@@ -387,8 +388,8 @@ std::string quoted(const char* theBegin, const char* theEnd)
 //! Reads one number from [theBegin, theEnd): decimal or %a hexadecimal, optional sign.
 bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std::string& theError)
 {
-  const char* aCursor    = theBegin;
-  bool        isNegative = false;
+  const char* aCursor = theBegin;
+  bool isNegative = false;
   if (aCursor < theEnd && (*aCursor == '+' || *aCursor == '-'))
   {
     isNegative = *aCursor == '-';
@@ -405,7 +406,7 @@ bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std
     theError = quoted(theBegin, theEnd) + " is not a number";
     return false;
   }
-  double                       aValue  = 0.0;
+  double aValue = 0.0;
   const std::from_chars_result aResult = std::from_chars(aCursor, theEnd, aValue, aFormat);
   if (aResult.ec == std::errc::result_out_of_range)
   {
@@ -435,16 +436,13 @@ enum class RecordStatus
 
 //! Reads the numbers of theForm from [theBegin, theEnd) ('#' ends the text), builds the rotation and
 //! computes every output form into theRecord.
-RecordStatus convertRecord(const char*    theBegin,
-                           const char*    theEnd,
-                           const Options& theOptions,
-                           Record&        theRecord,
-                           InputError&    theError)
+RecordStatus convertRecord(const char* theBegin, const char* theEnd, const Options& theOptions, Record& theRecord,
+                           InputError& theError)
 {
-  const Form& aForm   = theOptions.from;
-  const int   aNeeded = fieldCount(aForm.kind);
-  double      aValues[kMaxFields];
-  int         aCount  = 0;
+  const Form& aForm = theOptions.from;
+  const int aNeeded = fieldCount(aForm.kind);
+  double aValues[kMaxFields];
+  int aCount = 0;
   const char* aCursor = theBegin;
   if (const void* aHash = std::memchr(theBegin, '#', static_cast<std::size_t>(theEnd - theBegin)))
   {
@@ -480,7 +478,7 @@ RecordStatus convertRecord(const char*    theBegin,
     if (!parseNumber(aCursor, aTokenEnd, aValues[aCount], aMessage))
     {
       theError.firstField = theError.lastField = aCount + 1;
-      theError.message                         = aMessage;
+      theError.message = aMessage;
       return RecordStatus::Bad;
     }
     ++aCount;
@@ -548,10 +546,7 @@ public:
     Error
   };
 
-  explicit LineReader(std::FILE* theFile)
-      : myFile(theFile), myBuffer(kMaxLineLength + 1)
-  {
-  }
+  explicit LineReader(std::FILE* theFile) : myFile(theFile), myBuffer(kMaxLineLength + 1) {}
 
   Status next(const char*& theBegin, const char*& theEnd)
   {
@@ -563,8 +558,8 @@ public:
       {
         const std::size_t aLineEnd = static_cast<const char*>(aNewline) - aData;
         theBegin = aData + myStart;
-        theEnd   = aData + aLineEnd;
-        myStart  = aLineEnd + 1;
+        theEnd = aData + aLineEnd;
+        myStart = aLineEnd + 1;
         if (isSkipping)
         {
           return Status::TooLong;
@@ -578,8 +573,8 @@ public:
           return isSkipping ? Status::TooLong : Status::End;
         }
         theBegin = aData + myStart; // a last line without '\n'
-        theEnd   = aData + myEnd;
-        myStart  = myEnd;
+        theEnd = aData + myEnd;
+        myStart = myEnd;
         return isSkipping ? Status::TooLong : Status::Line;
       }
       if (myStart > 0)
@@ -591,7 +586,7 @@ public:
       if (myEnd == myBuffer.size())
       {
         isSkipping = true; // no '\n' in a full buffer: drop it and look for the end of the line
-        myEnd      = 0;
+        myEnd = 0;
       }
       const std::size_t aRead = std::fread(myBuffer.data() + myEnd, 1, myBuffer.size() - myEnd, myFile);
       myEnd += aRead;
@@ -607,11 +602,11 @@ public:
   }
 
 private:
-  std::FILE*        myFile;
+  std::FILE* myFile;
   std::vector<char> myBuffer;
-  std::size_t       myStart = 0;
-  std::size_t       myEnd   = 0;
-  bool              myIsEof = false;
+  std::size_t myStart = 0;
+  std::size_t myEnd = 0;
+  bool myIsEof = false;
 };
 
 //! --progress: lines done and the rate, on stderr, rewritten in place.
@@ -648,12 +643,12 @@ private:
   void print(long long theLines, Clock::time_point theNow, char theEnd)
   {
     const double aSeconds = std::chrono::duration<double>(theNow - myStart).count();
-    const double aRate    = aSeconds > 0.0 ? static_cast<double>(theLines) / aSeconds : 0.0;
+    const double aRate = aSeconds > 0.0 ? static_cast<double>(theLines) / aSeconds : 0.0;
     std::fprintf(stderr, "gprot: %lld lines, %.0f lines/s, %.1f s%c", theLines, aRate, aSeconds, theEnd);
     std::fflush(stderr);
   }
 
-  bool              myIsOn;
+  bool myIsOn;
   Clock::time_point myStart;
   Clock::time_point myLast;
 };
@@ -681,11 +676,11 @@ int runOne(const Options& theOptions)
     aJoined += aValue;
     aJoined += ' ';
   }
-  Record       aRecord;
-  InputError   anError;
+  Record aRecord;
+  InputError anError;
   const Origin anOrigin;
   const RecordStatus aStatus =
-    convertRecord(aJoined.data(), aJoined.data() + aJoined.size(), theOptions, aRecord, anError);
+      convertRecord(aJoined.data(), aJoined.data() + aJoined.size(), theOptions, aRecord, anError);
   if (aStatus != RecordStatus::Ok)
   {
     if (aStatus == RecordStatus::Blank)
@@ -715,9 +710,9 @@ int runBatch(const Options& theOptions)
   {
     std::setvbuf(stdout, anOutBuffer, _IOFBF, sizeof(anOutBuffer));
   }
-  LineReader  aReader(stdin);
-  Progress    aProgress(theOptions.progress);
-  Record      aRecord;
+  LineReader aReader(stdin);
+  Progress aProgress(theOptions.progress);
+  Record aRecord;
   std::string anOut;
   anOut.reserve(8192);
   if (theOptions.header && !theOptions.output.json)
@@ -725,12 +720,12 @@ int runBatch(const Options& theOptions)
     formatHeader(anOut, theOptions.output);
     writeOut(anOut);
   }
-  Origin    anOrigin;
+  Origin anOrigin;
   long long aBadLines = 0;
   for (;;)
   {
-    const char*              aBegin  = nullptr;
-    const char*              anEnd   = nullptr;
+    const char* aBegin = nullptr;
+    const char* anEnd = nullptr;
     const LineReader::Status aStatus = aReader.next(aBegin, anEnd);
     if (aStatus == LineReader::Status::End)
     {
@@ -744,7 +739,7 @@ int runBatch(const Options& theOptions)
     }
     ++anOrigin.line;
     aProgress.tick(anOrigin.line);
-    InputError   anError;
+    InputError anError;
     RecordStatus aRecordStatus = RecordStatus::Bad;
     if (aStatus == LineReader::Status::TooLong)
     {

@@ -41,12 +41,12 @@ int main(int theArgc, char** theArgv)
     std::fprintf(stderr, "usage: %s FORM [deg] < input\n", theArgv[0]);
     return 2;
   }
-  const std::string aForm    = theArgv[1];
-  const bool        isDegree = theArgc > 2 && std::strcmp(theArgv[2], "deg") == 0;
-  const double      aToRad   = M_PI / 180.0;
-  const double      aToDeg   = 180.0 / M_PI;
-  const auto        anIn     = [&](double theAngle) { return isDegree ? theAngle * aToRad : theAngle; };
-  const auto        anOut    = [&](double theAngle) { return isDegree ? theAngle * aToDeg : theAngle; };
+  const std::string aForm = theArgv[1];
+  const bool isDegree = theArgc > 2 && std::strcmp(theArgv[2], "deg") == 0;
+  const double aToRad = M_PI / 180.0;
+  const double aToDeg = 180.0 / M_PI;
+  const auto anIn = [&](double theAngle) { return isDegree ? theAngle * aToRad : theAngle; };
+  const auto anOut = [&](double theAngle) { return isDegree ? theAngle * aToDeg : theAngle; };
 
   char aBuffer[70000];
   while (std::fgets(aBuffer, sizeof(aBuffer), stdin) != nullptr)
@@ -63,10 +63,10 @@ int main(int theArgc, char** theArgv)
       }
     }
     std::vector<double> aValues;
-    char*               aCursor = aBuffer;
+    char* aCursor = aBuffer;
     for (;;)
     {
-      char*        anEnd  = nullptr;
+      char* anEnd = nullptr;
       const double aValue = std::strtod(aCursor, &anEnd);
       if (anEnd == aCursor)
       {
