@@ -4,7 +4,7 @@
 // by the draws, emitting the state after every step, so that a difference that only shows after a chain
 // (a form left stale, a scale carried wrongly, a drift that a later step amplifies) is caught at the step
 // that made it. A step may throw; the state emitted before the throw is compared too. These cases run in
-// the normal suite and, with the byte-source draws, in the fuzz target (compare/fuzz/).
+// the normal suite and, with the byte-source draws, in the fuzz target (fuzz/compare/).
 #include "harness/Compare_Build.hxx"
 
 CMP_SIDE_BEGIN

@@ -288,7 +288,7 @@ CMP_SIDE_END
 
 CMP_SIDE_BEGIN
 
-// Found by compare/fuzz (regressions/gp_Ax2-DumpJson-plus-nan.bin): a frame whose directions hold NaN,
+// Found by fuzz/compare (regressions/gp_Ax2-DumpJson-plus-nan.bin): a frame whose directions hold NaN,
 // dumped with std::showpos, prints "+nan" and "-nan" with signs no algorithm fixes; the text must still
 // compare equal, NaN for NaN, and everything else bit for bit.
 CMP_CASE_N(gp_Ax2, "DumpJson(Standard_OStream, Standard_Integer) const", nan_showpos, 200)

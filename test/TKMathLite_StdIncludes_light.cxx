@@ -2,7 +2,7 @@
 //
 // A file including gp_Quaternion.hxx and gp_Trsf.hxx must not pull in <iostream>, <sstream>, <string>,
 // <cmath> or <type_traits>: together they cost several times what our own declarations cost to parse
-// (compare/bench/compile_weight.sh). User code that wants them includes them, or defines
+// (bench/compile_weight.sh). User code that wants them includes them, or defines
 // TKMATHLITE_OCCT_STD_INCLUDES.
 #include <gp_Quaternion.hxx>
 #include <gp_Trsf.hxx>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI step: the differential fuzz target (compare/fuzz/), libFuzzer + ASan + UBSan with Debian's clang,
+# CI step: the differential fuzz target (fuzz/compare/), libFuzzer + ASan + UBSan with Debian's clang,
 # 60 seconds from the committed seed corpus. Fails on any difference between OCCT and the clone, on a
 # sanitizer report or on a crash. Cost measured here: build 3.2 min of CPU (-j2; 19 min wall on a machine
 # loaded by others, about 4 min unloaded), then 61 s of fuzzing (85091 executions, 2785828 calls).
@@ -15,4 +15,4 @@ cmake --build build-fuzz -j2 --target tkml_fuzz
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-TKML_FUZZ_BIN="$PWD/build-fuzz/compare/fuzz/tkml_fuzz" TKML_FUZZ_WORK="$work" compare/fuzz/run.sh 60
+TKML_FUZZ_BIN="$PWD/build-fuzz/fuzz/compare/tkml_fuzz" TKML_FUZZ_WORK="$work" fuzz/compare/run.sh 60

@@ -2,7 +2,7 @@
 # CI step: build the benchmarks (OCCT and the clone side by side; tkml_bench with the "core" cases,
 # tkml_bench_coverage with the "coverage" ones) and run every one of them briefly, as a smoke test: each
 # member runs on both sides, the instruction-count driver runs too. No timing is asserted here (CI
-# machines are too noisy); compare/bench/run.sh is the measurement.
+# machines are too noisy); bench/run.sh is the measurement.
 # Takes about 2 minutes on 2 cores (most of it the LTO builds of the two executables).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -12,9 +12,9 @@ apt-get install -y -qq --no-install-recommends libbenchmark-dev >/dev/null
 
 build="${BUILD_DIR:-build}"   # the tree .ci/run configured; BUILD_DIR to try the step elsewhere
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_BUILD_BENCH=ON >/dev/null
-dir="$build/compare/bench"
+dir="$build/bench"
 total=0
-# Two executables, one per group of cases (compare/bench/Bench_Cases.cxx says why), each smoke-tested;
+# Two executables, one per group of cases (bench/Bench_Cases.cxx says why), each smoke-tested;
 # each with the least number of members it must list.
 for spec in tkml_bench:100 tkml_bench_coverage:50; do
   bench="${spec%:*}"

@@ -64,14 +64,14 @@ echo "same output with OCCT, the CMake package (both variants) and pkg-config; n
 echo "--- the installed gprot: the seed example (a quarter turn about X)"
 gprot=$prefix/bin/gprot
 "$gprot" --from axis-angle 1 0 0 90 --deg --to matrix,euler:gp_YawPitchRoll
-python3 tools/gprot/test/run_seed.py "$gprot" tools/gprot/test/seed_example.expected | grep -E '^(ok|FAIL)'
+python3 gprot/test/run_seed.py "$gprot" gprot/test/seed_example.expected | grep -E '^(ok|FAIL)'
 
 echo "--- the installed gprot on a batch file"
 awk 'BEGIN { srand(7); for (i = 0; i < 200000; ++i)
   printf "%.6f %.6f %.6f\n", 360 * rand() - 180, 160 * rand() - 80, 360 * rand() - 180 }' > "$work/ypr.txt"
 "$gprot" --from euler:gp_YawPitchRoll --deg --to quat --hex --progress < "$work/ypr.txt" > "$work/quat.txt"
 "$gprot" --from quat --to euler:yawpitchroll --deg --exact < "$work/quat.txt" > "$work/back.txt"
-"$gprot" --from axis-angle --deg --json --to matrix,euler:gp_YawPitchRoll < tools/gprot/test/seed_batch.txt \
+"$gprot" --from axis-angle --deg --json --to matrix,euler:gp_YawPitchRoll < gprot/test/seed_batch.txt \
   > "$work/seed.jsonl"
 for file in quat back; do
   count=$(wc -l < "$work/$file.txt")

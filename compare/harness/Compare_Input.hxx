@@ -3,7 +3,7 @@
 // Both sides construct an In from the same seed and case index and call the same draws in the same
 // order (the case text is the same), so they see the same numbers. Nothing here touches a gp type.
 //
-// Two sources: splitmix64 from a seed (the suite), or a byte buffer (the fuzzer, compare/fuzz/). In the
+// Two sources: splitmix64 from a seed (the suite), or a byte buffer (the fuzzer, fuzz/compare/). In the
 // byte mode every draw reads the next bytes (zeros once the buffer is used up), and the draws of doubles
 // and integers return the raw bytes part of the time, so that any bit pattern can reach a member.
 #ifndef TKMathLite_Compare_Input_hxx

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # TKMath-lite benchmarks: OCCT against the clone, per member, timed and counted.
 #
-#   compare/bench/run.sh [build-dir]      (default: build-bench at the top of the tree)
+#   bench/run.sh [build-dir]      (default: build-bench at the top of the tree)
 #
 # 1. builds tkml_bench (the "core" cases) and tkml_bench_coverage (the "coverage" ones; apart so that
 #    neither changes how the other is optimised, see Bench_Cases.cxx) in the given build tree (Release,
@@ -18,7 +18,7 @@
 # SKIP_CALLGRIND=1, SKIP_PLOT=1, PNG (docs/bench-ratio.png).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+root="$(cd "$here/.." && pwd)"
 build="${1:-$root/build-bench}"
 passes="${PASSES:-3}"
 min_time="${MIN_TIME:-0.1}"
@@ -33,7 +33,7 @@ benches=(tkml_bench tkml_bench_coverage)
 for bench in "${benches[@]}"; do
   cmake --build "$build" -j2 --target "$bench" >/dev/null
 done
-dir="$build/compare/bench"
+dir="$build/bench"
 out="$dir/results"
 mkdir -p "$out"
 rm -f "$out"/pass*.json "$out"/pass*.txt "$out"/callgrind*   # an older run's, which analyse.py must not mix in

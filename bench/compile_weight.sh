@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # TKMath-lite: compile weight of the public headers against OCCT's.
 #
-#   compare/bench/compile_weight.sh [runs]     (default 5 runs, the smallest value of each kept)
+#   bench/compile_weight.sh [runs]     (default 5 runs, the smallest value of each kept)
 #
 # Parses (g++ -fsyntax-only, the build's flags: -std=c++17 -O3 -DNDEBUG -ffp-contract=off) one file
 # that includes gp_Quaternion.hxx and gp_Trsf.hxx and uses both, once with OCCT's headers and once with
@@ -11,7 +11,7 @@
 # "what dominates" question, measures each standard header on its own.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+root="$(cd "$here/.." && pwd)"
 runs="${1:-5}"
 occt_inc="${OCCT_INC:-/usr/include/opencascade}"
 flags=(-std=c++17 -O3 -DNDEBUG -ffp-contract=off -fsyntax-only -w)

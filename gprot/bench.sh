@@ -2,10 +2,10 @@
 # Batch throughput of gprot: lines per second for a few conversions, input from a file, output to
 # /dev/null (so the disk and the terminal are not measured), as wall-clock and as CPU time. The input is generated first (awk, fixed seed).
 #
-# usage: tools/gprot/bench.sh [GPROT] [LINES]      (default: build/tools/gprot/gprot, 1000000 lines)
+# usage: gprot/bench.sh [GPROT] [LINES]      (default: build/gprot/gprot, 1000000 lines)
 set -euo pipefail
 
-gprot=${1:-build/tools/gprot/gprot}
+gprot=${1:-build/gprot/gprot}
 lines=${2:-1000000}
 [ -x "$gprot" ] || { echo "bench.sh: no gprot at $gprot (build it, or pass its path)" >&2; exit 2; }
 

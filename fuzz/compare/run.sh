@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Longer local fuzzing runs of tkml_fuzz on ONE core: run.sh SECONDS [extra libFuzzer flags]
-#   TKML_FUZZ_BIN   the target (default: build-fuzz/compare/fuzz/tkml_fuzz of this tree)
+#   TKML_FUZZ_BIN   the target (default: build-fuzz/fuzz/compare/tkml_fuzz of this tree)
 #   TKML_FUZZ_WORK  working directory: the growing corpus and any crash-* file (default: /tmp/tkml-fuzz)
 # Starts from the committed seed corpus (left untouched), prints executions and calls at the end, and exits
 # non-zero on a difference or a sanitizer report (the input that found it is kept as $WORK/crash-*).
@@ -8,7 +8,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 seconds="${1:?usage: run.sh SECONDS [libFuzzer flags]}"
 shift
-bin="${TKML_FUZZ_BIN:-$here/../../build-fuzz/compare/fuzz/tkml_fuzz}"
+bin="${TKML_FUZZ_BIN:-$here/../../build-fuzz/fuzz/compare/tkml_fuzz}"
 work="${TKML_FUZZ_WORK:-/tmp/tkml-fuzz}"
 mkdir -p "$work/corpus"
 cp -n "$here"/corpus/* "$work/corpus/" 2>/dev/null || true
