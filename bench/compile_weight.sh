@@ -6,9 +6,9 @@
 # Parses (g++ -fsyntax-only, the build's flags: -std=c++17 -O3 -DNDEBUG -ffp-contract=off) one file
 # that includes gp_Quaternion.hxx and gp_Trsf.hxx and uses both, once with OCCT's headers and once with
 # ours, and reports user+system CPU time and peak memory from /usr/bin/time -v (Debian package `time`).
-# It also parses the file with -DTKMATHLITE_OCCT_STD_INCLUDES (our headers then include the standard
-# headers OCCT's include), gives the ratios above the compiler's own floor (an empty file), and, for the
-# "what dominates" question, measures each standard header on its own.
+# Ours are parsed in both modes: the default (drop-in: the standard headers OCCT's headers bring along) and
+# -DTKMATHLITE_LIGHT_HEADERS (only <iosfwd> and C headers). It gives the ratios above the compiler's own
+# floor (an empty file), and, for the "what dominates" question, measures each standard header on its own.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -55,14 +55,13 @@ measure()
 echo "== parse cost, smallest of $runs runs (g++ $(g++ -dumpfullversion), ${flags[*]})"
 measure "OCCT headers" "$work/user.cxx" -I "$occt_inc"
 measure "TKMath-lite headers" "$work/user.cxx" -I "$root/inc"
-measure "TKMath-lite, OCCT std includes" "$work/user.cxx" -I "$root/inc" -DTKMATHLITE_OCCT_STD_INCLUDES
+measure "TKMath-lite, light headers" "$work/user.cxx" -I "$root/inc" -DTKMATHLITE_LIGHT_HEADERS
 measure "empty file (compiler floor)" "$work/empty.cxx"
 awk -v oc="$cpu_OCCT_headers" -v om="$mem_OCCT_headers" -v tc="$cpu_TKMath_lite_headers" -v tm="$mem_TKMath_lite_headers" \
     -v fc="$cpu_empty_file__compiler_floor_" -v fm="$mem_empty_file__compiler_floor_" \
-    -v sc="$cpu_TKMath_lite__OCCT_std_includes" -v sm="$mem_TKMath_lite__OCCT_std_includes" 'BEGIN {
-  printf "ours / OCCT: CPU %.2f, memory %.2f (target: <= 0.25 each)\n", tc / oc, tm / om
-  printf "above the empty file: CPU %.2f, memory %.2f\n", (tc - fc) / (oc - fc), (tm - fm) / (om - fm)
-  printf "with TKMATHLITE_OCCT_STD_INCLUDES: CPU %.2f, memory %.2f\n", sc / oc, sm / om }'
+    -v lc="$cpu_TKMath_lite__light_headers" -v lm="$mem_TKMath_lite__light_headers" 'BEGIN {
+  printf "default (drop-in) / OCCT: CPU %.2f, memory above the empty file %.2f\n", tc / oc, (tm - fm) / (om - fm)
+  printf "light / OCCT:             CPU %.2f, memory above the empty file %.2f\n", lc / oc, (lm - fm) / (om - fm) }'
 
 echo "== what it is made of"
 for header in iosfwd cmath string sstream iostream fstream iomanip type_traits; do
@@ -70,9 +69,9 @@ for header in iosfwd cmath string sstream iostream fstream iomanip type_traits; 
   measure "<$header> alone" "$work/h_$header.cxx"
 done
 printf '#include <iosfwd>\n#include <stddef.h>\n#include <time.h>\n#include <stdint.h>\n#include <inttypes.h>\n#include <float.h>\n#include <limits.h>\n' > "$work/h_all.cxx"
-measure "the std headers ours include" "$work/h_all.cxx"
-echo "standard headers our headers include, for that file (g++ -H, first level below inc/):"
-g++ "${flags[@]}" -H -I "$root/inc" "$work/user.cxx" 2>&1 >/dev/null \
+measure "the std headers light ours include" "$work/h_all.cxx"
+echo "standard headers our light headers include, for that file (g++ -H, first level below inc/):"
+g++ "${flags[@]}" -H -DTKMATHLITE_LIGHT_HEADERS -I "$root/inc" "$work/user.cxx" 2>&1 >/dev/null \
   | awk -v inc="$root/inc/" '/^\.+ / { depth = length($1); if (index($2, inc) == 1) { ours[depth] = 1 }
                                         else if (depth == 1 || ours[depth - 1]) { print "  " $2 }
                                         if (index($2, inc) != 1) { ours[depth] = 0 } }' | sort -u

@@ -108,3 +108,22 @@ foreach(aSource ${TKML_EXAMPLES})
               -P ${PROJECT_SOURCE_DIR}/cmake/CompareOutputs.cmake)
   endif()
 endforeach()
+
+# The drop-in program of test/ (OCCT code that leans on what OCCT's headers bring along), built against the real
+# OCCT: it must build there as it does against inc/, and print the same.
+if(TARGET tkml_dropin_includes)
+  add_executable(tkml_dropin_includes_occt ${PROJECT_SOURCE_DIR}/test/TKMathLite_DropInIncludes.cxx)
+  set_target_properties(tkml_dropin_includes_occt PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+  target_include_directories(tkml_dropin_includes_occt PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_compile_options(tkml_dropin_includes_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
+  target_link_libraries(tkml_dropin_includes_occt PRIVATE TKMath TKernel)
+  add_test(NAME compare.dropin_includes_same_output
+    COMMAND ${CMAKE_COMMAND} -DFIRST=$<TARGET_FILE:tkml_dropin_includes_occt> -DSECOND=$<TARGET_FILE:tkml_dropin_includes>
+            -P ${PROJECT_SOURCE_DIR}/cmake/CompareOutputs.cmake)
+endif()
+
+# After the same #include, the same headers as with OCCT: every OCCT header this library provides and every
+# standard header (test/TKMathLite_SameIncludes_test.py).
+add_test(NAME compare.same_includes_as_occt
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/TKMathLite_SameIncludes_test.py ${CMAKE_CXX_COMPILER}
+          ${PROJECT_SOURCE_DIR}/inc ${OpenCASCADE_INCLUDE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/same_includes)

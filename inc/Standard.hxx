@@ -3,9 +3,10 @@
 #define TKMathLite_Standard_hxx
 
 #include "Standard_DefineAlloc.hxx"
+#include "Standard_Address.hxx"
+#include "Standard_Size.hxx"
 #include "Standard_Integer.hxx"
-#include "Standard_Real.hxx"
-#include "Standard_TypeDef.hxx"
+#include "Standard_Transient.hxx"
 
 TKMATHLITE_NS_BEGIN
 

@@ -1,7 +1,11 @@
 // TKMath-lite: Standard_CString and the locale-independent number reader.
 #ifndef TKMathLite_Standard_CString_hxx
 #define TKMathLite_Standard_CString_hxx
-#include "Standard_TypeDef.hxx"
+#include "Standard_Macro.hxx"
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include "Standard_Integer.hxx"
 TKMATHLITE_NS_BEGIN
 //! Reads a double as strtod does, but always in the C locale (decimal point '.'), whatever the
 //! process locale. *theEnd is set past the last character used (to theStr when none was).

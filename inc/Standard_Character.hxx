@@ -2,4 +2,6 @@
 #ifndef TKMathLite_Standard_Character_hxx
 #define TKMathLite_Standard_Character_hxx
 #include "Standard_TypeDef.hxx"
+#include <string.h>
+#include <cctype>
 #endif

@@ -3,6 +3,7 @@
 #define TKMathLite_Standard_ConstructionError_hxx
 
 #include "Standard_DefineException.hxx"
+#include "Standard_SStream.hxx"
 #include "Standard_DomainError.hxx"
 
 //! Throws Standard_ConstructionError when CONDITION holds, unless No_Exception or No_Standard_ConstructionError is

@@ -3,6 +3,7 @@
 #define TKMathLite_Standard_DomainError_hxx
 
 #include "Standard_DefineException.hxx"
+#include "Standard_SStream.hxx"
 #include "Standard_Failure.hxx"
 
 //! Throws Standard_DomainError when CONDITION holds, unless No_Exception or No_Standard_DomainError is defined.

@@ -2,9 +2,23 @@
 #ifndef TKMathLite_Standard_Failure_hxx
 #define TKMathLite_Standard_Failure_hxx
 
-#include "Standard_CString.hxx"
-#include "TKMathLite_StdIncludes.hxx"
+// What OCCT's run-time type header (not part of this library) brings along.
+#include "Standard.hxx"
+#include "Standard_Address.hxx"
+#include "Standard_Stream.hxx"
 #include "Standard_Transient.hxx"
+#include "Standard_OStream.hxx"
+#if !defined(TKMATHLITE_LIGHT_HEADERS)
+#include <type_traits>
+#include <typeinfo>
+#if defined(__GNUC__) && ((__GNUC__ == 4 && __GNUC_MINOR__ >= 7) || (__GNUC__ > 4))
+#include <tr2/type_traits>
+#include <tuple>
+#endif
+#endif
+
+#include "Standard_CString.hxx"
+#include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN
 

@@ -2,6 +2,9 @@
 #ifndef TKMathLite_Standard_Integer_hxx
 #define TKMathLite_Standard_Integer_hxx
 
+#if !defined(TKMATHLITE_LIGHT_HEADERS)
+#include <type_traits>
+#endif
 #include "Standard_TypeDef.hxx"
 #include "Standard_values.h"
 

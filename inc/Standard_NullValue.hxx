@@ -3,6 +3,7 @@
 #define TKMathLite_Standard_NullValue_hxx
 
 #include "Standard_DefineException.hxx"
+#include "Standard_SStream.hxx"
 #include "Standard_RangeError.hxx"
 
 //! Throws Standard_NullValue when CONDITION holds, unless No_Exception or No_Standard_NullValue is defined.

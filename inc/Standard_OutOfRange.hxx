@@ -3,6 +3,7 @@
 #define TKMathLite_Standard_OutOfRange_hxx
 
 #include "Standard_DefineException.hxx"
+#include "Standard_SStream.hxx"
 #include "Standard_RangeError.hxx"
 
 //! Throws Standard_OutOfRange when CONDITION holds, whatever the No_Exception family says.

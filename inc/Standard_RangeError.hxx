@@ -3,6 +3,7 @@
 #define TKMathLite_Standard_RangeError_hxx
 
 #include "Standard_DefineException.hxx"
+#include "Standard_SStream.hxx"
 #include "Standard_DomainError.hxx"
 
 //! Throws Standard_RangeError when CONDITION holds, unless No_Exception or No_Standard_RangeError is defined.

@@ -2,9 +2,12 @@
 #ifndef TKMathLite_Standard_Real_hxx
 #define TKMathLite_Standard_Real_hxx
 
+#if !defined(TKMATHLITE_LIGHT_HEADERS)
+#include <cmath>
+#endif
 #include <float.h>
 #include "Standard_values.h"
-#include "TKMathLite_StdIncludes.hxx"
+#include "Standard_math.hxx"
 #include "Standard_TypeDef.hxx"
 
 TKMATHLITE_NS_BEGIN

@@ -2,8 +2,8 @@
 #ifndef TKMathLite_Standard_TypeDef_hxx
 #define TKMathLite_Standard_TypeDef_hxx
 
-#include <stddef.h>
-#include <time.h>
+#include <cstddef>
+#include <ctime>
 #include <stdint.h>
 #ifndef __STDC_FORMAT_MACROS
 #define __STDC_FORMAT_MACROS

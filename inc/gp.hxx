@@ -4,6 +4,10 @@
 
 #include "Standard.hxx"
 #include "Standard_DefineAlloc.hxx"
+// What OCCT's handle header (not part of this library) brings along.
+#include "Standard_Address.hxx"
+#include "Standard_Stream.hxx"
+#include "Standard_Transient.hxx"
 #include "Standard_Real.hxx"
 
 TKMATHLITE_NS_BEGIN

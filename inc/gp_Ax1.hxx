@@ -2,9 +2,8 @@
 #ifndef TKMathLite_gp_Ax1_hxx
 #define TKMathLite_gp_Ax1_hxx
 
-#include "gp_Dir.hxx"
 #include "gp_Pnt.hxx"
-#include "TKMathLite_StdIncludes.hxx"
+#include "gp_Dir.hxx"
 
 TKMATHLITE_NS_BEGIN
 

@@ -3,9 +3,9 @@
 #define TKMathLite_gp_Mat_hxx
 
 #include "gp.hxx"
-#include "Standard_ConstructionError.hxx"
-#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_OutOfRange.hxx"
+#include "Standard_OStream.hxx"
+#include "Standard_ConstructionError.hxx"
 
 TKMATHLITE_NS_BEGIN
 

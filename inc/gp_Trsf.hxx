@@ -5,9 +5,16 @@
 #include "gp_TrsfForm.hxx"
 #include "gp_Mat.hxx"
 #include "gp_XYZ.hxx"
+// What OCCT's 4x4 matrix header (not part of this library yet) brings along.
+#include "Standard_IStream.hxx"
+#include <cstring>
+#if !defined(TKMATHLITE_LIGHT_HEADERS)
+#include <iterator>
+#endif
 #include "Standard_ConstructionError.hxx"
-#include "TKMathLite_StdIncludes.hxx"
+#include "Standard_OStream.hxx"
 #include "Standard_OutOfRange.hxx"
+#include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN
 

@@ -3,6 +3,7 @@
 #define TKMathLite_gp_VectorWithNullMagnitude_hxx
 
 #include "Standard_DefineException.hxx"
+#include "Standard_SStream.hxx"
 #include "Standard_DomainError.hxx"
 
 //! Throws gp_VectorWithNullMagnitude when CONDITION holds, unless No_Exception or No_gp_VectorWithNullMagnitude is

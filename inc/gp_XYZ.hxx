@@ -5,8 +5,9 @@
 #include "gp.hxx"
 #include "gp_Mat.hxx"
 #include "Standard_ConstructionError.hxx"
-#include "TKMathLite_StdIncludes.hxx"
 #include "Standard_OutOfRange.hxx"
+#include "Standard_OStream.hxx"
+#include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN
 

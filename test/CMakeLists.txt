@@ -51,15 +51,17 @@ set_target_properties(tkml_headers_cxx11 PROPERTIES CXX_STANDARD 11 CXX_EXTENSIO
 target_link_libraries(tkml_headers_cxx11 PRIVATE TKMathLite::TKMathLite)
 add_test(NAME headers.compile_as_cxx11 COMMAND tkml_headers_cxx11)
 
-# What the headers take from the standard library: the gp headers alone stay light, and with
-# TKMATHLITE_OCCT_STD_INCLUDES user code that leaned on OCCT's includes builds unchanged.
-add_executable(tkml_std_includes_light TKMathLite_StdIncludes_light.cxx)
-target_compile_options(tkml_std_includes_light PRIVATE ${TKMATHLITE_FP_FLAGS})
-target_link_libraries(tkml_std_includes_light PRIVATE TKMathLite::TKMathLite)
-add_test(NAME headers.std_includes_light COMMAND tkml_std_includes_light)
-add_executable(tkml_std_includes_occt TKMathLite_StdIncludes_occt.cxx)
-target_compile_definitions(tkml_std_includes_occt PRIVATE TKMATHLITE_OCCT_STD_INCLUDES)
-target_compile_options(tkml_std_includes_occt PRIVATE ${TKMATHLITE_FP_FLAGS})
-target_link_libraries(tkml_std_includes_occt PRIVATE TKMathLite::TKMathLite)
-add_test(NAME headers.std_includes_occt COMMAND tkml_std_includes_occt)
-set_tests_properties(headers.std_includes_occt PROPERTIES PASS_REGULAR_EXPRESSION "translation length 5")
+# What the headers take from the standard library. By default they make visible what OCCT's make visible: an
+# OCCT-style program that uses std::cout, std::sqrt, M_PI, ... after including only gp headers builds with no
+# define, as C++11 (compare/ builds it against OCCT too and requires the same output). With
+# TKMATHLITE_LIGHT_HEADERS, the gp headers include only <iosfwd> and C headers.
+add_executable(tkml_dropin_includes TKMathLite_DropInIncludes.cxx)
+set_target_properties(tkml_dropin_includes PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+target_compile_options(tkml_dropin_includes PRIVATE ${TKMATHLITE_FP_FLAGS})
+target_link_libraries(tkml_dropin_includes PRIVATE TKMathLite::TKMathLite)
+add_test(NAME headers.dropin_includes COMMAND tkml_dropin_includes)
+add_executable(tkml_light_headers TKMathLite_LightHeaders.cxx)
+target_compile_definitions(tkml_light_headers PRIVATE TKMATHLITE_LIGHT_HEADERS)
+target_compile_options(tkml_light_headers PRIVATE ${TKMATHLITE_FP_FLAGS})
+target_link_libraries(tkml_light_headers PRIVATE TKMathLite::TKMathLite)
+add_test(NAME headers.light_headers COMMAND tkml_light_headers)

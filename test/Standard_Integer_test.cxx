@@ -1,51 +1,12 @@
-// TKMath-lite unit tests: what the public headers take from the standard library.
-//
-// Our header comes first, so that its M_ constants are the ones defined here; they are read, dropped, and
-// glibc's <math.h> then defines its own, which must have the same values.
-#include <TKMathLite_StdIncludes.hxx>
-
-namespace
-{
-const double THE_OURS[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,      M_LN10,  M_PI,     M_PI_2,
-                           M_PI_4, M_1_PI,  M_2_PI,   M_2_SQRTPI, M_SQRT2, M_SQRT1_2};
-}
-
-#undef M_E
-#undef M_LOG2E
-#undef M_LOG10E
-#undef M_LN2
-#undef M_LN10
-#undef M_PI
-#undef M_PI_2
-#undef M_PI_4
-#undef M_1_PI
-#undef M_2_PI
-#undef M_2_SQRTPI
-#undef M_SQRT2
-#undef M_SQRT1_2
-#include <math.h>
-
+// TKMath-lite unit tests: Standard_Integer.hxx, the integer helpers and the hash of every integer type.
 #include <Standard_Integer.hxx>
 
 #include <gtest/gtest.h>
 
 #include <type_traits>
 
-#include "TestUlp.hxx"
-
 namespace
 {
-
-TEST(TKMathLite_StdIncludes, MathConstantsAreGlibcs)
-{
-  const double aGlibc[] = {M_E,    M_LOG2E, M_LOG10E, M_LN2,      M_LN10,  M_PI,     M_PI_2,
-                           M_PI_4, M_1_PI,  M_2_PI,   M_2_SQRTPI, M_SQRT2, M_SQRT1_2};
-  static_assert(sizeof(aGlibc) == sizeof(THE_OURS), "one value each");
-  for (size_t i = 0; i < sizeof(aGlibc) / sizeof(aGlibc[0]); ++i)
-  {
-    EXPECT_SAME_BITS(THE_OURS[i], aGlibc[i]) << "constant #" << i;
-  }
-}
 
 //! Our integer trait must say what std::is_integral says, bool aside.
 template <typename TheType> constexpr bool agreesWithStd()
@@ -98,7 +59,7 @@ TKML_CHECK_TRAIT(char8_t)
 #endif
 static_assert(agreesWithStd<int&>(), "references are not integers, for either");
 
-TEST(TKMathLite_StdIncludes, IntegerHashCodeTakesEveryIntegerType)
+TEST(Standard_Integer, IntegerHashCodeTakesEveryIntegerType)
 {
   // Masked with the sign bit dropped, modulo 10, plus 1, whatever the integer type.
   EXPECT_EQ(IntegerHashCode(static_cast<short>(-3), static_cast<short>(0x7fff), 10), (0x7ffd % 10) + 1);

@@ -1,9 +1,12 @@
-// TKMath-lite: the gp headers parse without the heavy standard headers (built, never run for results).
+// TKMath-lite: with TKMATHLITE_LIGHT_HEADERS (defined for this file by the build), the gp headers parse
+// without the heavy standard headers (built, never run for results).
 //
-// A file including gp_Quaternion.hxx and gp_Trsf.hxx must not pull in <iostream>, <sstream>, <string>,
+// A file including gp_Quaternion.hxx and gp_Trsf.hxx must then not pull in <iostream>, <sstream>, <string>,
 // <cmath> or <type_traits>: together they cost several times what our own declarations cost to parse
-// (bench/compile_weight.sh). User code that wants them includes them, or defines
-// TKMATHLITE_OCCT_STD_INCLUDES.
+// (bench/compile_weight.sh). User code in this mode includes what it uses.
+#if !defined(TKMATHLITE_LIGHT_HEADERS)
+#error "build this file with -DTKMATHLITE_LIGHT_HEADERS"
+#endif
 #include <gp_Quaternion.hxx>
 #include <gp_Trsf.hxx>
 
