@@ -123,7 +123,18 @@ if(TARGET tkml_dropin_includes)
 endif()
 
 # After the same #include, the same headers as with OCCT: every OCCT header this library provides and every
-# standard header (test/TKMathLite_SameIncludes_test.py).
+# standard header (compare/tools/same_includes.py).
 add_test(NAME compare.same_includes_as_occt
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/TKMathLite_SameIncludes_test.py ${CMAKE_CXX_COMPILER}
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/compare/tools/same_includes.py ${CMAKE_CXX_COMPILER}
           ${PROJECT_SOURCE_DIR}/inc ${OpenCASCADE_INCLUDE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/same_includes)
+
+# The same API and the same inline/out-of-line split as OCCT: every header declares the members OCCT's header of
+# the same name declares, and our archive defines out of line exactly the functions OCCT's libraries export
+# (compare/tools/same_api.py, same_split.py; the known omissions, each with its reason, in not_provided.txt).
+add_test(NAME compare.same_api_as_occt
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/same_api.py ${PROJECT_SOURCE_DIR}/inc
+          ${OpenCASCADE_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tools/not_provided.txt)
+add_test(NAME compare.same_split_as_occt
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/same_split.py ${CMAKE_NM} $<TARGET_FILE:TKMathLite>
+          ${OpenCASCADE_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/inc ${CMAKE_CURRENT_SOURCE_DIR}/tools/not_provided.txt
+          $<TARGET_FILE:TKMath> $<TARGET_FILE:TKernel>)

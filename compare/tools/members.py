@@ -6,18 +6,15 @@ parameter type as declared, without a leading "const", a trailing "&", the param
 Free functions and operators declared in a class's header are listed under that class.
 
   members.py inc/gp_Vec.hxx          the ids of one header
-  members.py --all inc               the ids of every header in scope (what the coverage check requires)
+  members.py --all inc               the ids of every header of inc/ (what the coverage check requires)
 """
 import os
 import re
 import sys
 
-# The headers whose members the comparison suite must cover, each listed under its class name.
-IN_SCOPE = [
-    "gp.hxx", "gp_XYZ.hxx", "gp_Mat.hxx", "gp_Vec.hxx", "gp_Dir.hxx", "gp_Pnt.hxx", "gp_Ax1.hxx",
-    "gp_Ax2.hxx", "gp_Ax3.hxx", "gp_Trsf.hxx", "gp_Quaternion.hxx", "gp_QuaternionSLerp.hxx",
-    "gp_QuaternionNLerp.hxx", "Precision.hxx", "Standard_Real.hxx", "Standard_Integer.hxx", "Standard_Failure.hxx",
-]
+# Names that are no members of the API: macro invocations (DEFINE_STANDARD_EXCEPTION, ...) and the library's
+# own helpers (TKMathLite_*).
+NOT_API = re.compile(r"^(?:[A-Z][A-Z0-9]*_[A-Z0-9_]+|TKMathLite_\w*)\(")
 
 # Words that open a declaration which is no member function.
 NOT_MEMBERS = ("friend", "typedef", "using", "enum", "class", "struct", "template")
@@ -171,6 +168,8 @@ def members_of(path):
         last = end
     rest += text[last:]
     rest = re.sub(r"\b(TKMATHLITE_NS_BEGIN|TKMATHLITE_NS_END)\b", ";", rest)
+    # the declarations of an extern "C" block are free functions like the others
+    rest = re.sub(r'extern\s+"C"\s*\{', ";", rest)
     for decl in declarations(rest):
         stripped = decl.strip()
         if not stripped or "(" not in stripped:
@@ -183,6 +182,8 @@ def members_of(path):
             ids.append("%s::%s" % (owner, member))
     seen, unique = set(), []
     for member in ids:
+        if NOT_API.match(member.split("::", 1)[1]):
+            continue
         if member not in seen:
             seen.add(member)
             unique.append(member)
@@ -191,7 +192,7 @@ def members_of(path):
 
 def main(argv):
     if len(argv) == 3 and argv[1] == "--all":
-        paths = [os.path.join(argv[2], name) for name in IN_SCOPE]
+        paths = sorted(os.path.join(argv[2], name) for name in os.listdir(argv[2]) if name.endswith((".hxx", ".h")))
     elif len(argv) >= 2 and not argv[1].startswith("-"):
         paths = argv[1:]
     else:

@@ -10,7 +10,7 @@ So user code that relies on what OCCT's headers bring along (std::cout, std::str
 gp_XYZ.hxx, ...) finds it after the same #include. Headers of OCCT that this library does not provide (handles,
 run-time types, TCollection, ...) are listed at the end, for information.
 
-    TKMathLite_SameIncludes_test.py <c++ compiler> <our inc dir> <OCCT include dir> <work dir>
+    same_includes.py <c++ compiler> <our inc dir> <OCCT include dir> <work dir>
 """
 import os
 import subprocess
