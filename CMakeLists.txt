@@ -66,6 +66,7 @@ function(tkmathlite_library_build_settings theTarget)
   endif()
 endfunction()
 tkmathlite_library_build_settings(TKMathLite)
+include(cmake/TKMathLiteTwoSided.cmake)
 set_target_properties(TKMathLite PROPERTIES OUTPUT_NAME TKMathLite)
 include(cmake/TKMathLiteInstall.cmake)
 

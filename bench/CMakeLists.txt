@@ -13,17 +13,12 @@ if(NOT benchmark_FOUND)
 endif()
 message(STATUS "TKMath-lite: benchmarks against OpenCASCADE ${OpenCASCADE_VERSION}")
 
-set(TKML_BENCH_NAMESPACE tkml)
-
-add_library(tkml_bench_clone_lib STATIC ${TKMATHLITE_SOURCES})
-target_include_directories(tkml_bench_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(tkml_bench_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
-tkmathlite_library_build_settings(tkml_bench_clone_lib)
+tkmathlite_clone_library(tkml_bench_clone_lib SHIPPED)
 
 # The benchmark bodies, once per side and group: tkml_bench holds the "core" cases, tkml_bench_coverage
 # the "coverage" ones (Bench_Cases.cxx says why they are apart). User code is compiled as a user would:
-# -O3 (Release), no FMA, and link-time optimisation when the library ships with it (OCCT's side cannot
-# profit: its members live in libTKMath.so).
+# the build type's flags and no others (TKMATHLITE_USER_FLAGS adds some), and link-time optimisation when the
+# library ships with it (OCCT's side cannot profit: its members live in libTKMath.so).
 foreach(TKML_BENCH_GROUP core coverage)
   if(TKML_BENCH_GROUP STREQUAL "core")
     set(TKML_BENCH_EXE tkml_bench)
@@ -33,26 +28,16 @@ foreach(TKML_BENCH_GROUP core coverage)
     set(TKML_BENCH_GROUP_DEFINE BENCH_GROUP_COVERAGE)
   endif()
 
-  add_library(${TKML_BENCH_EXE}_occt OBJECT Bench_Cases.cxx)
-  target_include_directories(${TKML_BENCH_EXE}_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
-  target_compile_definitions(${TKML_BENCH_EXE}_occt PRIVATE BENCH_SIDE_OCCT ${TKML_BENCH_GROUP_DEFINE})
-  target_compile_options(${TKML_BENCH_EXE}_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
-  target_link_libraries(${TKML_BENCH_EXE}_occt PRIVATE benchmark::benchmark)
-
-  add_library(${TKML_BENCH_EXE}_clone OBJECT Bench_Cases.cxx)
-  target_include_directories(${TKML_BENCH_EXE}_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
-  target_compile_definitions(${TKML_BENCH_EXE}_clone PRIVATE BENCH_SIDE_CLONE ${TKML_BENCH_GROUP_DEFINE}
-                             TKMATHLITE_NAMESPACE=${TKML_BENCH_NAMESPACE})
-  target_compile_options(${TKML_BENCH_EXE}_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
-  target_link_libraries(${TKML_BENCH_EXE}_clone PRIVATE benchmark::benchmark)
+  tkmathlite_two_sided(${TKML_BENCH_EXE} SIDE_MACRO BENCH_SIDE SOURCES Bench_Cases.cxx
+                       INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} DEFINITIONS ${TKML_BENCH_GROUP_DEFINE}
+                       LIBRARIES benchmark::benchmark)
 
   add_executable(${TKML_BENCH_EXE} Bench_Main.cxx $<TARGET_OBJECTS:${TKML_BENCH_EXE}_occt>
                  $<TARGET_OBJECTS:${TKML_BENCH_EXE}_clone>)
   target_include_directories(${TKML_BENCH_EXE} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${TKML_BENCH_EXE} PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
-  if(TKMATHLITE_LTO_SUPPORTED)
+  if(TKMATHLITE_USER_LTO)
     # Linked as a user of the library would link them: with -flto when the library has it.
-    set_target_properties(${TKML_BENCH_EXE}_occt ${TKML_BENCH_EXE}_clone ${TKML_BENCH_EXE} PROPERTIES
-                          INTERPROCEDURAL_OPTIMIZATION ON)
+    set_target_properties(${TKML_BENCH_EXE} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
   endif()
 endforeach()

@@ -8,8 +8,6 @@ find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
-set(TKML_CMP_NAMESPACE tkml)
-
 # Macros defined for the user-side code only (the case objects of both sides), e.g. No_Exception or
 # No_Standard_OutOfRange: OCCT's header-inline checks and the clone's disappear alike, the libraries stay as built.
 set(TKMATHLITE_COMPARE_USER_DEFINES "" CACHE STRING
@@ -18,28 +16,15 @@ file(GLOB TKML_CMP_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_compare
 
 # The clone, namespaced, for this suite only, compiled exactly as the shipped TKMathLite (same options, same
 # link-time optimisation): the bits checked here are the bits users get and the benchmarks time.
-add_library(tkml_cmp_clone_lib STATIC ${TKMATHLITE_SOURCES})
-target_include_directories(tkml_cmp_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(tkml_cmp_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE})
-tkmathlite_library_build_settings(tkml_cmp_clone_lib)
+tkmathlite_clone_library(tkml_cmp_clone_lib SHIPPED)
 
 # Side-neutral harness: registry, comparison of records, input draws.
 add_library(tkml_cmp_core OBJECT harness/Compare_Registry.cxx)
 target_include_directories(tkml_cmp_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(tkml_cmp_core PRIVATE ${TKMATHLITE_FP_FLAGS})
 
-# The cases, against OCCT.
-add_library(tkml_cmp_occt OBJECT ${TKML_CMP_CASES})
-target_include_directories(tkml_cmp_occt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(tkml_cmp_occt PRIVATE CMP_SIDE_OCCT ${TKMATHLITE_COMPARE_USER_DEFINES})
-target_compile_options(tkml_cmp_occt PRIVATE ${TKMATHLITE_FP_FLAGS} -Wno-deprecated-declarations)
-
-# The same cases, against the clone.
-add_library(tkml_cmp_clone OBJECT ${TKML_CMP_CASES})
-target_include_directories(tkml_cmp_clone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/inc)
-target_compile_definitions(tkml_cmp_clone PRIVATE CMP_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_CMP_NAMESPACE}
-                           ${TKMATHLITE_COMPARE_USER_DEFINES})
-target_compile_options(tkml_cmp_clone PRIVATE ${TKMATHLITE_FP_FLAGS})
+# The cases, against OCCT (tkml_cmp_occt) and against the clone (tkml_cmp_clone), compiled as user code.
+tkmathlite_two_sided(tkml_cmp SIDE_MACRO CMP_SIDE SOURCES ${TKML_CMP_CASES} INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}
+                     DEFINITIONS ${TKMATHLITE_COMPARE_USER_DEFINES})
 
 # The list of public members in scope, read from our headers: the coverage check needs one case per member.
 set(TKML_MEMBERS_FILE ${CMAKE_CURRENT_BINARY_DIR}/members.txt)
@@ -73,9 +58,8 @@ add_test(NAME compare.report COMMAND tkml_compare_report)
 # The same with user-side defines (No_Exception, ...): the cases' unchecked copies of the header-inline members
 # then share their symbols with the checked ones the library was compiled with, and the report shows that the
 # library's members keep their own (TKMATHLITE_CHECKED_INLINE, docs/robustness.md).
-if(TKMATHLITE_LTO_SUPPORTED)
-  set_target_properties(tkml_cmp_core tkml_cmp_occt tkml_cmp_clone tkml_compare_tests tkml_compare_report
-                        PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+if(TKMATHLITE_USER_LTO)
+  set_target_properties(tkml_cmp_core tkml_compare_tests tkml_compare_report PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 
 # The bad-input table docs/bad-inputs.md is generated from the suite: `cmake --build <dir> --target

@@ -7,7 +7,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TKMATHLITE_BUILD_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-set(TKML_FUZZ_NAMESPACE tkml)
 file(GLOB TKML_FUZZ_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/compare/*_compare.cxx)
 
 # Two UBSan checks are off because the inputs that trip them are OCCT's own API contract, which the clone
@@ -18,24 +17,12 @@ set(TKML_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize=enum,float-cas
     -fno-sanitize-recover=all)
 set(TKML_FUZZ_FLAGS ${TKMATHLITE_FP_FLAGS} -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link ${TKML_FUZZ_SANITIZE})
 
-add_library(tkml_fuzz_clone_lib STATIC ${TKMATHLITE_SOURCES})
-target_include_directories(tkml_fuzz_clone_lib PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(tkml_fuzz_clone_lib PRIVATE TKMATHLITE_NAMESPACE=${TKML_FUZZ_NAMESPACE}
-                           ${TKMATHLITE_LIBRARY_DEFINITIONS})
-target_compile_options(tkml_fuzz_clone_lib PRIVATE ${TKML_FUZZ_FLAGS})
-
-add_library(tkml_fuzz_occt_cases OBJECT ${TKML_FUZZ_CASES})
-target_include_directories(tkml_fuzz_occt_cases PRIVATE ${PROJECT_SOURCE_DIR}/compare ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(tkml_fuzz_occt_cases PRIVATE CMP_SIDE_OCCT)
-target_compile_options(tkml_fuzz_occt_cases PRIVATE ${TKML_FUZZ_FLAGS} -Wno-deprecated-declarations)
-
-add_library(tkml_fuzz_clone_cases OBJECT ${TKML_FUZZ_CASES})
-target_include_directories(tkml_fuzz_clone_cases PRIVATE ${PROJECT_SOURCE_DIR}/compare ${PROJECT_SOURCE_DIR}/inc)
-target_compile_definitions(tkml_fuzz_clone_cases PRIVATE CMP_SIDE_CLONE TKMATHLITE_NAMESPACE=${TKML_FUZZ_NAMESPACE})
-target_compile_options(tkml_fuzz_clone_cases PRIVATE ${TKML_FUZZ_FLAGS})
+tkmathlite_clone_library(tkml_fuzz_clone_lib OPTIONS ${TKML_FUZZ_FLAGS})
+tkmathlite_two_sided(tkml_fuzz_cases SIDE_MACRO CMP_SIDE SOURCES ${TKML_FUZZ_CASES} INCLUDES ${PROJECT_SOURCE_DIR}/compare
+                     OPTIONS ${TKML_FUZZ_FLAGS} NO_USER_FLAGS)
 
 add_executable(tkml_fuzz Fuzz_Target.cxx ${PROJECT_SOURCE_DIR}/compare/harness/Compare_Registry.cxx
-  $<TARGET_OBJECTS:tkml_fuzz_occt_cases> $<TARGET_OBJECTS:tkml_fuzz_clone_cases>)
+  $<TARGET_OBJECTS:tkml_fuzz_cases_occt> $<TARGET_OBJECTS:tkml_fuzz_cases_clone>)
 target_include_directories(tkml_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/compare)
 target_compile_options(tkml_fuzz PRIVATE ${TKML_FUZZ_FLAGS})
 target_link_options(tkml_fuzz PRIVATE -fsanitize=fuzzer ${TKML_FUZZ_SANITIZE})

@@ -1,0 +1,65 @@
+# Two-sided builds: the same source compiled against OCCT's headers and against inc/, so that the real OCCT and
+# the clone run side by side in one process (the comparison suite, the benchmarks, the fuzz target).
+#
+# The clone's side lives in namespace tkml: its headers are read with TKMATHLITE_NAMESPACE=tkml and the
+# library's sources are compiled a second time into that namespace, so no symbol is defined twice and no inline
+# function of one library can silently stand in for the other's.
+
+set(TKMATHLITE_CLONE_NAMESPACE tkml)
+
+# Flags of the code that uses the library in these programs (the comparison cases, the benchmark bodies): empty
+# by default, as a user's code has no special options; the build matrix sets them (-std=c++11, -O3, ...).
+set(TKMATHLITE_USER_FLAGS "" CACHE STRING "Compile options (a list) of the user-side code of the two-sided programs")
+# Whether that code is compiled and linked with link-time optimisation, as a user of the LTO library would.
+if(TKMATHLITE_LTO_SUPPORTED)
+  set(aDefaultUserLto ON)
+else()
+  set(aDefaultUserLto OFF)
+endif()
+option(TKMATHLITE_USER_LTO "Link the user-side code of the two-sided programs with -flto" ${aDefaultUserLto})
+
+# tkmathlite_clone_library(<target> [SHIPPED] [OPTIONS <options>...] [DEFINITIONS <definitions>...])
+#   A static library of the library's sources in namespace tkml. SHIPPED: compiled exactly as the shipped
+#   TKMathLite target (options, link-time optimisation), so that what is compared or timed is what users get.
+function(tkmathlite_clone_library theTarget)
+  cmake_parse_arguments(PARSE_ARGV 1 anArg "SHIPPED" "" "OPTIONS;DEFINITIONS")
+  add_library(${theTarget} STATIC ${TKMATHLITE_SOURCES})
+  target_include_directories(${theTarget} PRIVATE ${PROJECT_SOURCE_DIR}/inc ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${theTarget} PRIVATE TKMATHLITE_NAMESPACE=${TKMATHLITE_CLONE_NAMESPACE}
+                             ${TKMATHLITE_LIBRARY_DEFINITIONS} ${anArg_DEFINITIONS})
+  if(anArg_SHIPPED)
+    tkmathlite_library_build_settings(${theTarget})
+  endif()
+  target_compile_options(${theTarget} PRIVATE ${anArg_OPTIONS})
+endfunction()
+
+# tkmathlite_two_sided(<prefix> SIDE_MACRO <name> SOURCES <files>... [INCLUDES <dirs>...]
+#                      [DEFINITIONS <definitions>...] [OPTIONS <options>...] [LIBRARIES <libraries>...] [NO_USER_FLAGS])
+#   <prefix>_occt and <prefix>_clone: OBJECT libraries of the same sources, compiled against OCCT's headers
+#   (with <name>_OCCT defined) and against inc/ with the clone in namespace tkml (<name>_CLONE defined).
+#   Both get the user-side flags (TKMATHLITE_USER_FLAGS, TKMATHLITE_USER_LTO) unless NO_USER_FLAGS is given.
+function(tkmathlite_two_sided thePrefix)
+  cmake_parse_arguments(PARSE_ARGV 1 anArg "NO_USER_FLAGS" "SIDE_MACRO" "SOURCES;INCLUDES;DEFINITIONS;OPTIONS;LIBRARIES")
+  set(aUserFlags "")
+  if(NOT anArg_NO_USER_FLAGS)
+    set(aUserFlags ${TKMATHLITE_USER_FLAGS})
+  endif()
+  foreach(aSide occt clone)
+    set(aTarget ${thePrefix}_${aSide})
+    add_library(${aTarget} OBJECT ${anArg_SOURCES})
+    string(TOUPPER ${aSide} aSideUpper)
+    target_compile_definitions(${aTarget} PRIVATE ${anArg_SIDE_MACRO}_${aSideUpper} ${anArg_DEFINITIONS})
+    target_compile_options(${aTarget} PRIVATE ${anArg_OPTIONS} ${aUserFlags})
+    if(anArg_LIBRARIES)
+      target_link_libraries(${aTarget} PRIVATE ${anArg_LIBRARIES})
+    endif()
+    if(TKMATHLITE_USER_LTO AND NOT anArg_NO_USER_FLAGS)
+      set_target_properties(${aTarget} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+    endif()
+  endforeach()
+  target_include_directories(${thePrefix}_occt PRIVATE ${anArg_INCLUDES} ${OpenCASCADE_INCLUDE_DIR})
+  # OCCT 7.6.3's headers use std::iterator, deprecated since C++17.
+  target_compile_options(${thePrefix}_occt PRIVATE -Wno-deprecated-declarations)
+  target_include_directories(${thePrefix}_clone PRIVATE ${anArg_INCLUDES} ${PROJECT_SOURCE_DIR}/inc)
+  target_compile_definitions(${thePrefix}_clone PRIVATE TKMATHLITE_NAMESPACE=${TKMATHLITE_CLONE_NAMESPACE})
+endfunction()
