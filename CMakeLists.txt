@@ -1,11 +1,32 @@
 cmake_minimum_required(VERSION 3.16)
 project(TKMathLite VERSION 0.1.0 DESCRIPTION "OCCT 7.6.3 gp rotation math, bit for bit, without OCCT" LANGUAGES CXX)
 
-option(TKMATHLITE_BUILD_TESTS "Build the unit tests (GoogleTest)" ON)
-option(TKMATHLITE_BUILD_COMPARE "Build the comparison suite when OpenCASCADE is found" ON)
-option(TKMATHLITE_REQUIRE_COMPARE "Fail the configuration when the comparison suite cannot be built" OFF)
-option(TKMATHLITE_BUILD_FUZZ "Build the libFuzzer differential target fuzz/compare (needs clang++)" OFF)
-option(TKMATHLITE_BUILD_BENCH "Build the benchmarks against OpenCASCADE when Google Benchmark is found" ON)
+# ---- Options (cmake -D<NAME>=<value>); everything else follows from them ----------------------------------------
+# What is built besides the library.
+option(TKMATHLITE_BUILD_TESTS "Unit tests, header checks and examples (needs GoogleTest)" ON)
+set(TKMATHLITE_COMPARE AUTO CACHE STRING
+    "Comparison suite against the real OCCT: AUTO (when OpenCASCADE and GoogleTest are found), ON (required), OFF")
+set_property(CACHE TKMATHLITE_COMPARE PROPERTY STRINGS AUTO ON OFF)
+option(TKMATHLITE_BUILD_BENCH "Benchmarks against OCCT, with the comparison suite, when Google Benchmark is found" ON)
+option(TKMATHLITE_BUILD_FUZZ "libFuzzer targets (needs clang++)" OFF)
+# How the library is built.
+option(TKMATHLITE_LTO "Ship link-time-optimisation objects: off, as a user's -flto would otherwise inline our compiled members and, on FMA targets, contract them" OFF)
+option(TKMATHLITE_SANITIZE "Every target with AddressSanitizer and UndefinedBehaviorSanitizer (for the test suite)" OFF)
+# How the user-side code of the two-sided programs (comparison cases, benchmark bodies) is built: as a user's code,
+# with the build type's flags only, unless these say otherwise (the build matrix, the No_* builds).
+set(TKMATHLITE_USER_FLAGS "" CACHE STRING "Compile options (a list) of the user-side code of the two-sided programs")
+option(TKMATHLITE_USER_LTO "Link the user-side code of the two-sided programs with -flto" OFF)
+set(TKMATHLITE_USER_CXX_STANDARD "" CACHE STRING "C++ standard of the user-side code of the two-sided programs (default: 17)")
+set(TKMATHLITE_COMPARE_USER_DEFINES "" CACHE STRING
+    "Definitions (a list) for the comparison cases of both sides, e.g. No_Exception")
+# Install rules: on when this is the top-level project; pulled in with add_subdirectory(), the parent decides.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(aTopLevel ON)
+else()
+  set(aTopLevel OFF)
+endif()
+option(TKMATHLITE_INSTALL "Generate the install rules (headers, library, CMake package, pkg-config file, gprot)" ${aTopLevel})
+# ---------------------------------------------------------------------------------------------------------------------
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -15,20 +36,22 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# Warnings on every target of the project.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra)
+endif()
+
 # Bits depend on every product and sum being rounded on its own, as in Debian's OCCT build:
-# no fused multiply-add, whatever the target machine offers.
+# no fused multiply-add in the library's compiled code, whatever the target machine offers.
 set(TKMATHLITE_FP_FLAGS -ffp-contract=off)
 
-# Speed that leaves every result bit alone (the comparison suite checks): -O3 outside Debug builds, and
-# link-time optimisation, so that a user binary built with -flto inlines our out-of-line members.
+# Speed that leaves every result bit alone (the comparison suite checks): -O3 outside Debug builds.
 # Never -ffast-math; -ffp-contract=off stays. Not -fno-math-errno either: it gives the same values, but
 # GCC will not inline a function built with it into user code built without it, which costs more.
-option(TKMATHLITE_LTO "Build TKMathLite with link-time optimisation (fat objects)" ON)
 set(TKMATHLITE_SPEED_FLAGS $<$<NOT:$<CONFIG:Debug>>:-O3>)
 
 # ASan + UBSan for every target of the project (library, namespaced clone, unit tests, comparison suite):
 # the first report ends the program, so a run with no report is a clean run. OCCT's libraries stay as shipped.
-option(TKMATHLITE_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TKMATHLITE_SANITIZE)
   # Not the enum check: a gp_TrsfForm outside the enumerators is part of OCCT's API surface (SetForm takes
   # any value, InitFromJson stores whatever integer the text holds), so OCCT's own inline Form() would be
@@ -51,16 +74,21 @@ if(TKMATHLITE_LTO)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT TKMATHLITE_LTO_SUPPORTED LANGUAGES CXX)
 endif()
+if(TKMATHLITE_USER_LTO)
+  include(CheckIPOSupported)
+  check_ipo_supported(LANGUAGES CXX)
+endif()
 # How the library's sources are compiled, in one place: the shipped target and every second build of the same
 # sources (the namespaced clone of the comparison suite) call this, so the suite checks the bits we ship.
 # The library's own view of the headers (TKMATHLITE_CHECKED_INLINE in Standard_Macro.hxx), for every build of
 # its sources, the fuzz target's (other compiler and options) included.
 set(TKMATHLITE_LIBRARY_DEFINITIONS TKMATHLITE_BUILDING_LIBRARY)
 function(tkmathlite_library_build_settings theTarget)
-  target_compile_options(${theTarget} PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS} -Wall -Wextra)
+  target_compile_options(${theTarget} PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS})
   target_compile_definitions(${theTarget} PRIVATE ${TKMATHLITE_LIBRARY_DEFINITIONS})
   if(TKMATHLITE_LTO_SUPPORTED)
-    # Fat objects: a user link without -flto still finds ordinary machine code in the archive.
+    # Fat objects with GCC: a user link without -flto still finds ordinary machine code in the archive (clang's
+    # LTO objects are bitcode only: such an archive links only with -flto).
     set_target_properties(${theTarget} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
     target_compile_options(${theTarget} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-ffat-lto-objects>)
   endif()
@@ -77,21 +105,31 @@ if(TKMATHLITE_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(examples)
 endif()
 
-if(TKMATHLITE_BUILD_COMPARE)
+# The comparison suite needs the real OCCT, GoogleTest and Python; AUTO builds it when all three are there.
+set(TKMATHLITE_BUILD_COMPARE OFF)
+if(NOT TKMATHLITE_COMPARE STREQUAL "OFF")
   find_package(OpenCASCADE CONFIG QUIET)
-  if(OpenCASCADE_FOUND)
-    message(STATUS "TKMath-lite: comparison suite against OpenCASCADE ${OpenCASCADE_VERSION}")
-    add_subdirectory(compare)
-    if(TKMATHLITE_BUILD_FUZZ)
-      add_subdirectory(fuzz/compare)
-    endif()
-    if(TKMATHLITE_BUILD_BENCH)
-      add_subdirectory(bench)
-    endif()
-  elseif(TKMATHLITE_REQUIRE_COMPARE)
-    message(FATAL_ERROR "TKMATHLITE_REQUIRE_COMPARE is set but OpenCASCADE was not found (apt-get install libocct-foundation-dev)")
+  find_package(GTest QUIET)
+  find_package(Python3 QUIET COMPONENTS Interpreter)
+  if(OpenCASCADE_FOUND AND GTest_FOUND AND Python3_Interpreter_FOUND)
+    set(TKMATHLITE_BUILD_COMPARE ON)
+  elseif(TKMATHLITE_COMPARE STREQUAL "ON")
+    message(FATAL_ERROR "TKMATHLITE_COMPARE=ON needs OpenCASCADE (found: ${OpenCASCADE_FOUND}), GoogleTest "
+                        "(${GTest_FOUND}) and Python 3 (${Python3_Interpreter_FOUND}): "
+                        "apt-get install libocct-foundation-dev libtbb-dev libgtest-dev python3")
   else()
-    message(STATUS "TKMath-lite: OpenCASCADE not found, comparison suite skipped")
+    message(STATUS "TKMath-lite: comparison suite skipped (OpenCASCADE ${OpenCASCADE_FOUND}, GoogleTest "
+                   "${GTest_FOUND}, Python 3 ${Python3_Interpreter_FOUND})")
+  endif()
+endif()
+if(TKMATHLITE_BUILD_COMPARE)
+  message(STATUS "TKMath-lite: comparison suite against OpenCASCADE ${OpenCASCADE_VERSION}")
+  add_subdirectory(compare)
+  if(TKMATHLITE_BUILD_FUZZ)
+    add_subdirectory(fuzz/compare)
+  endif()
+  if(TKMATHLITE_BUILD_BENCH)
+    add_subdirectory(bench)
   endif()
 endif()
 

@@ -12,15 +12,6 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
-  set(TKMATHLITE_INSTALL_DEFAULT ON)
-else()
-  # Pulled in with add_subdirectory(): the parent project decides whether our files are installed.
-  set(TKMATHLITE_INSTALL_DEFAULT OFF)
-endif()
-option(TKMATHLITE_INSTALL "Generate the install rules (headers, library, CMake package, pkg-config file, gprot)"
-  ${TKMATHLITE_INSTALL_DEFAULT})
-
 if(NOT TKMATHLITE_INSTALL)
   return()
 endif()

@@ -7,17 +7,6 @@
 
 set(TKMATHLITE_CLONE_NAMESPACE tkml)
 
-# Flags of the code that uses the library in these programs (the comparison cases, the benchmark bodies): empty
-# by default, as a user's code has no special options; the build matrix sets them (-std=c++11, -O3, ...).
-set(TKMATHLITE_USER_FLAGS "" CACHE STRING "Compile options (a list) of the user-side code of the two-sided programs")
-# Whether that code is compiled and linked with link-time optimisation, as a user of the LTO library would.
-if(TKMATHLITE_LTO_SUPPORTED)
-  set(aDefaultUserLto ON)
-else()
-  set(aDefaultUserLto OFF)
-endif()
-option(TKMATHLITE_USER_LTO "Link the user-side code of the two-sided programs with -flto" ${aDefaultUserLto})
-
 # tkmathlite_clone_library(<target> [SHIPPED] [OPTIONS <options>...] [DEFINITIONS <definitions>...])
 #   A static library of the library's sources in namespace tkml. SHIPPED: compiled exactly as the shipped
 #   TKMathLite target (options, link-time optimisation), so that what is compared or timed is what users get.
@@ -37,7 +26,7 @@ endfunction()
 #                      [DEFINITIONS <definitions>...] [OPTIONS <options>...] [LIBRARIES <libraries>...] [NO_USER_FLAGS])
 #   <prefix>_occt and <prefix>_clone: OBJECT libraries of the same sources, compiled against OCCT's headers
 #   (with <name>_OCCT defined) and against inc/ with the clone in namespace tkml (<name>_CLONE defined).
-#   Both get the user-side flags (TKMATHLITE_USER_FLAGS, TKMATHLITE_USER_LTO) unless NO_USER_FLAGS is given.
+#   Both get the user-side settings (TKMATHLITE_USER_FLAGS, _USER_LTO, _USER_CXX_STANDARD) unless NO_USER_FLAGS.
 function(tkmathlite_two_sided thePrefix)
   cmake_parse_arguments(PARSE_ARGV 1 anArg "NO_USER_FLAGS" "SIDE_MACRO" "SOURCES;INCLUDES;DEFINITIONS;OPTIONS;LIBRARIES")
   set(aUserFlags "")
@@ -56,8 +45,12 @@ function(tkmathlite_two_sided thePrefix)
     if(TKMATHLITE_USER_LTO AND NOT anArg_NO_USER_FLAGS)
       set_target_properties(${aTarget} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
     endif()
+    if(TKMATHLITE_USER_CXX_STANDARD AND NOT anArg_NO_USER_FLAGS)
+      set_target_properties(${aTarget} PROPERTIES CXX_STANDARD ${TKMATHLITE_USER_CXX_STANDARD})
+    endif()
   endforeach()
-  target_include_directories(${thePrefix}_occt PRIVATE ${anArg_INCLUDES} ${OpenCASCADE_INCLUDE_DIR})
+  target_include_directories(${thePrefix}_occt PRIVATE ${anArg_INCLUDES})
+  target_include_directories(${thePrefix}_occt SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   # OCCT 7.6.3's headers use std::iterator, deprecated since C++17.
   target_compile_options(${thePrefix}_occt PRIVATE -Wno-deprecated-declarations)
   target_include_directories(${thePrefix}_clone PRIVATE ${anArg_INCLUDES} ${PROJECT_SOURCE_DIR}/inc)

@@ -4,14 +4,11 @@
 # (side "occt") and once against inc/ with the clone moved into namespace tkml (side "clone"). The clone's
 # sources are compiled a second time into that namespace too, so no symbol is defined twice and no inline
 # function of one library can silently replace the other's.
-find_package(GTest REQUIRED)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
-# Macros defined for the user-side code only (the case objects of both sides), e.g. No_Exception or
-# No_Standard_OutOfRange: OCCT's header-inline checks and the clone's disappear alike, the libraries stay as built.
-set(TKMATHLITE_COMPARE_USER_DEFINES "" CACHE STRING
-    "Definitions (a list) for the comparison cases of both sides, e.g. No_Exception")
+# TKMATHLITE_COMPARE_USER_DEFINES (e.g. No_Exception or No_Standard_OutOfRange) is defined for the user-side code
+# only (the case objects of both sides): OCCT's header-inline checks and the clone's disappear alike, the libraries
+# stay as built.
 file(GLOB TKML_CMP_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_compare.cxx)
 
 # The clone, namespaced, for this suite only, compiled exactly as the shipped TKMathLite (same options, same

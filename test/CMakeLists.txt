@@ -20,10 +20,8 @@ foreach(aSource ${TKMATHLITE_NOEXCEPTION_TESTS})
   target_compile_definitions(tkml_${aName} PRIVATE No_Exception)
   target_compile_options(tkml_${aName} PRIVATE ${TKMATHLITE_FP_FLAGS})
   target_link_libraries(tkml_${aName} PRIVATE TKMathLite::TKMathLite GTest::gtest GTest::gtest_main)
-  if(TKMATHLITE_LTO_SUPPORTED)
-    # Linked as a user with -flto would: one body per inline member for the whole program.
-    set_target_properties(tkml_${aName} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
-  endif()
+  # Linked as a user with -flto would: one body per inline member for the whole program.
+  set_target_properties(tkml_${aName} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
   gtest_discover_tests(tkml_${aName} TEST_PREFIX "noexception." DISCOVERY_TIMEOUT 60)
 endforeach()
 
@@ -65,3 +63,10 @@ target_compile_definitions(tkml_light_headers PRIVATE TKMATHLITE_LIGHT_HEADERS)
 target_compile_options(tkml_light_headers PRIVATE ${TKMATHLITE_FP_FLAGS})
 target_link_libraries(tkml_light_headers PRIVATE TKMathLite::TKMathLite)
 add_test(NAME headers.light_headers COMMAND tkml_light_headers)
+
+# Members called from several threads on shared const inputs give the single-thread results; the ThreadSanitizer
+# step of CI builds this program with -fsanitize=thread and runs it with 0 reports.
+find_package(Threads REQUIRED)
+add_executable(tkml_threads TKMathLite_Threads.cxx)
+target_link_libraries(tkml_threads PRIVATE TKMathLite::TKMathLite Threads::Threads)
+add_test(NAME threads.shared_const_inputs COMMAND tkml_threads)

@@ -14,7 +14,7 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=print_suppressions=0
 
 start=$(date +%s)
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_REQUIRE_COMPARE=ON -DTKMATHLITE_SANITIZE=ON \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_COMPARE=ON -DTKMATHLITE_SANITIZE=ON \
   -DTKMATHLITE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j2 >build-asan/build.log 2>&1 || { tail -50 build-asan/build.log; exit 1; }
 status=0

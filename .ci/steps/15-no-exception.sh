@@ -24,9 +24,9 @@ for define in $defines; do
   dir="build-noexc-${define}"
   sanitize=OFF
   [ "$define" = No_Exception ] && sanitize=ON
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_REQUIRE_COMPARE=ON -DTKMATHLITE_BUILD_TESTS=OFF \
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_COMPARE=ON -DTKMATHLITE_BUILD_TESTS=OFF \
     -DTKMATHLITE_BUILD_BENCH=OFF -DTKMATHLITE_BUILD_FUZZ=OFF -DTKMATHLITE_SANITIZE="$sanitize" \
-    -DTKMATHLITE_COMPARE_USER_DEFINES="$define" >/dev/null
+    -DTKMATHLITE_COMPARE_USER_DEFINES="$define" -DTKMATHLITE_USER_LTO=ON >/dev/null
   cmake --build "$dir" -j2 --target tkml_compare_report >"$dir/build.log" 2>&1 || { tail -50 "$dir/build.log"; exit 1; }
   if "$dir/compare/tkml_compare_report" --summary >"$dir/report.txt" 2>&1; then
     result=ok

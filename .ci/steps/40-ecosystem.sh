@@ -18,7 +18,7 @@ prefix=$work/prefix
 
 echo "--- build the library and gprot, install to $prefix"
 cmake -S . -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_BUILD_TESTS=OFF -DBUILD_TESTING=OFF \
-  -DTKMATHLITE_BUILD_COMPARE=OFF >/dev/null
+  -DTKMATHLITE_COMPARE=OFF >/dev/null
 cmake --build "$work/build" -j2 >/dev/null
 cmake --install "$work/build" --prefix "$prefix" >/dev/null
 for file in include/tkmathlite/gp_Quaternion.hxx include/tkmathlite/Standard_Macro.hxx lib/libTKMathLite.a \

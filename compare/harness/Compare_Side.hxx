@@ -107,6 +107,13 @@ inline void runOnThisSide(cmp::CaseBody theBody, cmp::In& theIn, cmp::Out& theOu
 }
 } // namespace CMP_SIDE_NS
 
+// A case body need not use both of its parameters (a constant takes no input; a case may only check a throw).
+#if defined(__GNUC__)
+#define CMP_MAYBE_UNUSED __attribute__((unused))
+#else
+#define CMP_MAYBE_UNUSED
+#endif
+
 #define CMP_CAT_(a, b) a##b
 #define CMP_CAT(a, b) CMP_CAT_(a, b)
 
@@ -116,7 +123,7 @@ inline void runOnThisSide(cmp::CaseBody theBody, cmp::In& theIn, cmp::Out& theOu
   static const ::cmp::Registrar CMP_CAT(cmpRegistrar_, __LINE__)(CMP_SIDE_INDEX, #theClass, theMember, #theFamily,     \
                                                                  theCases, theMaxUlp, &CMP_CAT(cmpCase_, __LINE__),    \
                                                                  &::CMP_SIDE_NS::runOnThisSide, __FILE__, __LINE__);   \
-  static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in, ::cmp::Out & out)
+  static void CMP_CAT(cmpCase_, __LINE__)(::cmp::In & in CMP_MAYBE_UNUSED, ::cmp::Out & out CMP_MAYBE_UNUSED)
 
 //! A comparison case of theCases calls, bit for bit.
 #define CMP_CASE_N(theClass, theMember, theFamily, theCases) CMP_CASE_TOL(theClass, theMember, theFamily, theCases, 0)
