@@ -70,7 +70,10 @@ add_library(TKMathLite::TKMathLite ALIAS TKMathLite)
 target_include_directories(TKMathLite
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/inc> $<INSTALL_INTERFACE:include/tkmathlite>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-if(TKMATHLITE_LTO)
+if(TKMATHLITE_LTO AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # clang's LTO objects hold bitcode only: an archive of them would link only with -flto.
+  message(WARNING "TKMATHLITE_LTO needs fat LTO objects, which clang does not make: the archive is built without LTO")
+elseif(TKMATHLITE_LTO)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT TKMATHLITE_LTO_SUPPORTED LANGUAGES CXX)
 endif()

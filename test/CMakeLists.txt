@@ -26,12 +26,19 @@ foreach(aSource ${TKMATHLITE_NOEXCEPTION_TESTS})
 endforeach()
 
 # No library source calls a header-inline member that can throw out of line (TKMATHLITE_CHECKED_INLINE in
-# Standard_Macro.hxx): it compiles the sources at -O0 and reads the calls left in the objects (GCC, x86-64).
+# Standard_Macro.hxx): it compiles the sources at -O0 and reads the calls left in the objects (x86-64; with clang,
+# GCC finds the members that can throw).
 find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+find_program(TKMATHLITE_GXX NAMES g++)
+if(Python3_Interpreter_FOUND AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND TKMATHLITE_GXX)))
+  set(aScanCompiler ${CMAKE_CXX_COMPILER})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(aScanCompiler ${TKMATHLITE_GXX})
+  endif()
   add_test(NAME headers.checked_inline_marked
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/TKMathLite_CheckedInline_test.py
-            ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checked_inline)
+            ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checked_inline ${aScanCompiler})
 endif()
 
 # The public headers must stay usable from C++11 code, as OCCT 7.6.3's are.

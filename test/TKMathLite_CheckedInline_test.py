@@ -15,7 +15,10 @@ them without trusting the marks and checks that no library object still calls on
 It also checks that step 2 would see such calls: gp_Quaternion.cxx compiled as user code must call
 gp_Vec::Normalized() out of line.
 
-    TKMathLite_CheckedInline_test.py <c++ compiler> <source root> <work dir>
+    TKMathLite_CheckedInline_test.py <c++ compiler> <source root> <work dir> [<c++ compiler for step 1>]
+
+Step 1 needs GCC's -fkeep-inline-functions; with clang as the library's compiler, give g++ as the fourth argument
+(which members can throw is a property of the headers, not of the compiler).
 """
 import concurrent.futures
 import glob
@@ -76,9 +79,10 @@ def throwing_members(theCompiler, theRoot, theWork):
 
 def main():
     aCompiler, aRoot, aWork = sys.argv[1:4]
+    aScanCompiler = sys.argv[4] if len(sys.argv) > 4 else aCompiler
     os.makedirs(aWork, exist_ok=True)
     anIncludes = [os.path.join(aRoot, "inc"), os.path.join(aRoot, "src")]
-    aThrowing = throwing_members(aCompiler, aRoot, aWork)
+    aThrowing = throwing_members(aScanCompiler, aRoot, aWork)
     # The members the issue of the trap was found with must be among them, or the search itself is broken.
     for anExpected in ("gp_Dir::gp_Dir(gp_XYZ const&)", "gp_Vec::Normalized() const", "gp_Mat::Value(int, int) const"):
         if anExpected not in aThrowing:

@@ -2,7 +2,8 @@
 # CI step: TKMath-lite as an installed package. Builds the library and gprot alone (no tests), installs
 # them to a temporary prefix, builds the consumer project (OCCT user code, examples/consumer) against the
 # installed CMake package (both variants) and through pkg-config, and against the real OCCT, and requires
-# the same output from all four; then runs the installed gprot on the seed example and on a batch file.
+# the same output from all four, and links a clang-built archive plainly and with -flto; then runs the installed
+# gprot on the seed example and on a batch file.
 # About 75 s on the shared 2-core machine (26 s of CPU), most of it compiling the library once.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -60,6 +61,20 @@ for program in "$work/consumer-TKMathLite/valve_placement" "$work/consumer-TKMat
 done
 cat "$work/out-OCCT.txt"
 echo "same output with OCCT, the CMake package (both variants) and pkg-config; no OCCT library needed by the last three"
+
+echo "--- the library built by clang: its archive links plainly and with -flto"
+apt-get install -y -qq --no-install-recommends clang >/dev/null
+cmake -S . -B "$work/build-clang" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DTKMATHLITE_BUILD_TESTS=OFF \
+  -DBUILD_TESTING=OFF -DTKMATHLITE_COMPARE=OFF >/dev/null
+cmake --build "$work/build-clang" -j2 --target TKMathLite >/dev/null
+for link in plain lto; do
+  flags=(-std=c++11 -O2)
+  [ "$link" = lto ] && flags+=(-flto)
+  clang++ "${flags[@]}" -I inc "$consumer/main.cxx" "$work/build-clang/libTKMathLite.a" -o "$work/consumer-clang-$link"
+  "$work/consumer-clang-$link" > "$work/out-clang-$link.txt"
+  cmp -s "$work/out-OCCT.txt" "$work/out-clang-$link.txt" || { echo "clang, $link link: other output" >&2; exit 1; }
+done
+echo "clang-built archive: same output with a plain and an -flto link"
 
 echo "--- the installed gprot: the seed example (a quarter turn about X)"
 gprot=$prefix/bin/gprot
