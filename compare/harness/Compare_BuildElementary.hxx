@@ -1,0 +1,188 @@
+// TKMath-lite comparison suite: builders and emitters of the elementary 3D geometry (lines, planes,
+// conics, elementary surfaces), for the gp_Lin ... gp_Torus cases.
+//
+// Like Compare_Build.hxx, compiled once per side: the builders use only constructors and setters, so both
+// sides build the same objects from the same draws. Besides the families of the axis builders, they draw
+// frames whose X direction is parallel (or a hair from parallel) to the main one, zero, negative, NaN and
+// infinite radii, minor radii beyond the major one, and cone semi-angles at 0, +-pi/2 and beyond.
+#ifndef TKMathLite_Compare_BuildElementary_hxx
+#define TKMathLite_Compare_BuildElementary_hxx
+
+#include "harness/Compare_Build.hxx"
+#include "harness/Compare_Frames.hxx"
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+
+#include <gp_Lin.hxx>
+#include <gp_Pln.hxx>
+
+namespace cmp
+{
+
+//! A length as a constructor or setter of a radius gets it: mostly non-negative draws of the family (NaN,
+//! infinities, denormals and zeros included), sometimes exactly 0, negative, or the raw draw.
+inline double radius(In& in)
+{
+  switch (in.pick(10))
+  {
+  case 0:
+    return 0.0;
+  case 1:
+    return -std::fabs(in.ordinary());
+  case 2:
+    return in.real();
+  case 3:
+    return std::fabs(in.ordinary()) + 1.0;
+  default:
+    return std::fabs(in.real());
+  }
+}
+
+//! A cone semi-angle: valid ones mostly, also the edges of the valid range (0, +-gp::Resolution(), +-pi/2
+//! and one ulp inside), angles beyond it (pi, 2, -3, 1e300), specials, and any draw of the family.
+inline double semiAngle(In& in)
+{
+  static const double kEdges[] = {0.0,
+                                  -0.0,
+                                  DBL_MIN,
+                                  -DBL_MIN,
+                                  2.0 * DBL_MIN,
+                                  4.9406564584124654e-324,
+                                  1e-300,
+                                  M_PI_2,
+                                  -M_PI_2,
+                                  1.5707963267948963, // pi/2 one ulp down: valid, tan ~ 1.6e16
+                                  -1.5707963267948963,
+                                  1.5707963267948961, // two ulps down
+                                  1.5707963267948968, // one ulp up: invalid
+                                  M_PI_4,
+                                  -M_PI_4,
+                                  M_PI,
+                                  -M_PI,
+                                  2.0,
+                                  -3.0,
+                                  1e300,
+                                  std::numeric_limits<double>::infinity(),
+                                  -std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::quiet_NaN()};
+  switch (in.pick(6))
+  {
+  case 0:
+    return kEdges[in.pick(static_cast<int>(sizeof(kEdges) / sizeof(kEdges[0])))];
+  case 1:
+    return in.angle();
+  case 2:
+    return in.real();
+  default:
+  {
+    const double anAngle = 0.01 + 1.55 * in.unitInterval();
+    return in.flag() ? -anAngle : anAngle;
+  }
+  }
+}
+
+} // namespace cmp
+
+namespace CMP_SIDE_NS
+{
+
+//! Right-handed frames of every kind ax2() gives, and frames whose X direction is (nearly) the main one:
+//! exactly parallel or opposite throws Standard_ConstructionError on both sides.
+inline gp_Ax2 frame2(cmp::In& in)
+{
+  if (in.pick(5) != 0)
+  {
+    return ax2(in);
+  }
+  const gp_Pnt aP = pnt(in);
+  const gp_Dir aN = dir(in);
+  return gp_Ax2(aP, aN, nearDir(in, aN));
+}
+
+//! Frames of either handedness, of every kind ax3() gives, and with X (nearly) along the main direction.
+inline gp_Ax3 frame3(cmp::In& in)
+{
+  if (in.pick(5) != 0)
+  {
+    return ax3(in);
+  }
+  const gp_Pnt aP = pnt(in);
+  const gp_Dir aN = dir(in);
+  gp_Ax3 aFrame(aP, aN, nearDir(in, aN));
+  if (in.flag())
+  {
+    aFrame.YReverse();
+  }
+  return aFrame;
+}
+
+//! An axis along (or a hair from) a direction of theFrame, or a draw: for SetAxis and the mirrors.
+template <class Frame> gp_Ax1 axisNear(cmp::In& in, const Frame& theFrame)
+{
+  const gp_Pnt aP = in.pick(3) == 0 ? theFrame.Location() : pnt(in);
+  return gp_Ax1(aP, branchDir(in, theFrame));
+}
+
+inline gp_Lin lin(cmp::In& in)
+{
+  switch (in.pick(6))
+  {
+  case 0:
+    return gp_Lin();
+  case 1:
+  {
+    const gp_Pnt aP = pnt(in);
+    const gp_Dir aD = dir(in);
+    return gp_Lin(aP, aD);
+  }
+  default:
+    return gp_Lin(ax1(in));
+  }
+}
+
+inline gp_Pln pln(cmp::In& in)
+{
+  switch (in.pick(8))
+  {
+  case 0:
+    return gp_Pln();
+  case 1:
+  {
+    const gp_Pnt aP = pnt(in);
+    const gp_Dir aN = dir(in);
+    return gp_Pln(aP, aN);
+  }
+  case 2:
+  {
+    const double anA = in.real(), aB = in.real(), aC = in.real(), aD = in.real();
+    return gp_Pln(anA, aB, aC, aD);
+  }
+  default:
+    return gp_Pln(frame3(in));
+  }
+}
+
+inline void emit(cmp::Out& out, const gp_Lin& theL) { emit(out, theL.Position()); }
+inline void emit(cmp::Out& out, const gp_Pln& theP) { emit(out, theP.Position()); }
+
+//! Runs theStep, which changes theShape in place, and emits theShape after it, also when it throws (a
+//! failed step may leave the object partly changed: that state is compared too).
+template <class Shape, class Step> void emitAfter(cmp::Out& out, Shape& theShape, Step theStep)
+{
+  try
+  {
+    theStep();
+  }
+  catch (const Standard_Failure&)
+  {
+    emit(out, theShape);
+    throw;
+  }
+  emit(out, theShape);
+}
+
+} // namespace CMP_SIDE_NS
+
+#endif
