@@ -15,8 +15,15 @@
 #include <cmath>
 #include <limits>
 
+#include <gp_Circ.hxx>
+#include <gp_Cone.hxx>
+#include <gp_Cylinder.hxx>
+#include <gp_Elips.hxx>
+#include <gp_Hypr.hxx>
 #include <gp_Lin.hxx>
+#include <gp_Parab.hxx>
 #include <gp_Pln.hxx>
+#include <gp_Sphere.hxx>
 
 namespace cmp
 {
@@ -164,8 +171,158 @@ inline gp_Pln pln(cmp::In& in)
   }
 }
 
+inline gp_Circ circ(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Circ();
+  }
+  const gp_Ax2 aFrame = frame2(in);
+  return gp_Circ(aFrame, cmp::radius(in));
+}
+
+//! Ellipses: the radii drawn in order mostly, sometimes as they come (a minor radius beyond the major one
+//! throws), equal radii (a circle), a null minor radius (a segment).
+inline gp_Elips elips(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Elips();
+  }
+  const gp_Ax2 aFrame = frame2(in);
+  double aMajor = cmp::radius(in);
+  double aMinor = cmp::radius(in);
+  switch (in.pick(8))
+  {
+  case 0:
+    break;
+  case 1:
+    aMinor = aMajor;
+    break;
+  case 2:
+    aMinor = 0.0;
+    break;
+  default:
+    if (aMinor > aMajor)
+    {
+      const double aSwap = aMajor;
+      aMajor = aMinor;
+      aMinor = aSwap;
+    }
+    break;
+  }
+  return gp_Elips(aFrame, aMajor, aMinor);
+}
+
+inline gp_Hypr hypr(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Hypr(); // its minor radius is RealFirst(), a negative number
+  }
+  const gp_Ax2 aFrame = frame2(in);
+  const double aMajor = cmp::radius(in);
+  return gp_Hypr(aFrame, aMajor, cmp::radius(in));
+}
+
+inline gp_Parab parab(cmp::In& in)
+{
+  switch (in.pick(12))
+  {
+  case 0:
+    return gp_Parab();
+  case 1:
+  case 2:
+  {
+    // from a directrix and a focus (the focus on the directrix throws)
+    const gp_Ax1 aDirectrix = ax1(in);
+    const gp_Pnt aFocus = in.pick(6) == 0 ? aDirectrix.Location() : pnt(in);
+    return gp_Parab(aDirectrix, aFocus);
+  }
+  default:
+  {
+    const gp_Ax2 aFrame = frame2(in);
+    return gp_Parab(aFrame, cmp::radius(in));
+  }
+  }
+}
+
+inline gp_Cylinder cylinder(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Cylinder();
+  }
+  const gp_Ax3 aFrame = frame3(in);
+  return gp_Cylinder(aFrame, cmp::radius(in));
+}
+
+inline gp_Cone cone(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Cone();
+  }
+  const gp_Ax3 aFrame = frame3(in);
+  const double anAngle = cmp::semiAngle(in);
+  gp_Cone aCone(aFrame, anAngle, cmp::radius(in));
+  if (in.pick(4) == 0)
+  {
+    aCone.VReverse(); // the semi-angle changes sign with the axis
+  }
+  return aCone;
+}
+
+inline gp_Sphere sphere(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Sphere();
+  }
+  const gp_Ax3 aFrame = frame3(in);
+  return gp_Sphere(aFrame, cmp::radius(in));
+}
+
 inline void emit(cmp::Out& out, const gp_Lin& theL) { emit(out, theL.Position()); }
 inline void emit(cmp::Out& out, const gp_Pln& theP) { emit(out, theP.Position()); }
+inline void emit(cmp::Out& out, const gp_Circ& theC)
+{
+  emit(out, theC.Position());
+  out.put(theC.Radius());
+}
+inline void emit(cmp::Out& out, const gp_Elips& theE)
+{
+  emit(out, theE.Position());
+  out.put(theE.MajorRadius());
+  out.put(theE.MinorRadius());
+}
+inline void emit(cmp::Out& out, const gp_Hypr& theH)
+{
+  emit(out, theH.Position());
+  out.put(theH.MajorRadius());
+  out.put(theH.MinorRadius());
+}
+inline void emit(cmp::Out& out, const gp_Parab& theP)
+{
+  emit(out, theP.Position());
+  out.put(theP.Focal());
+}
+inline void emit(cmp::Out& out, const gp_Cylinder& theC)
+{
+  emit(out, theC.Position());
+  out.put(theC.Radius());
+}
+inline void emit(cmp::Out& out, const gp_Cone& theC)
+{
+  emit(out, theC.Position());
+  out.put(theC.RefRadius());
+  out.put(theC.SemiAngle());
+}
+inline void emit(cmp::Out& out, const gp_Sphere& theS)
+{
+  emit(out, theS.Position());
+  out.put(theS.Radius());
+}
 
 //! Runs theStep, which changes theShape in place, and emits theShape after it, also when it throws (a
 //! failed step may leave the object partly changed: that state is compared too).
