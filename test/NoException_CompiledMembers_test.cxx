@@ -7,6 +7,8 @@
 // the link keeps one body for everybody, and either the library stops throwing or the user starts.
 #include "gp_Ax1.hxx"
 #include "gp_Ax2.hxx"
+#include "gp_Lin.hxx"
+#include "gp_Pln.hxx"
 #include "gp_Quaternion.hxx"
 #include "gp_Trsf.hxx"
 #include "Standard_ConstructionError.hxx"
@@ -49,6 +51,16 @@ TEST(NoException_CompiledMembers, LibraryNormalizesWithTheCheck)
   // gp_Quaternion::SetVectorAndAngle normalizes the axis with gp_Vec::Normalized: a null axis throws.
   gp_Quaternion aQ;
   EXPECT_THROW(aQ.SetVectorAndAngle(gp_Vec(0., 0., 0.), 1.), Standard_ConstructionError);
+}
+
+TEST(NoException_CompiledMembers, PlanesAndLinesKeepTheirChecks)
+{
+  // gp_Pln(A, B, C, D) builds its normal with the gp_Dir(x, y, z) constructor; gp_Lin::Distance(gp_Lin)
+  // crosses the directions with gp_Dir::Crossed: null results throw inside the library.
+  const double aZero = zero(1.);
+  EXPECT_THROW(gp_Pln(aZero, aZero, aZero, 1.), Standard_ConstructionError);
+  const gp_Lin aNull(gp_Pnt(0., 0., 0.), gp_Dir(1e300, 1., aZero)); // stored as (0, 0, 0)
+  EXPECT_THROW(gp_Lin().Distance(aNull), Standard_ConstructionError);
 }
 
 TEST(NoException_CompiledMembers, UserCallsStayUnchecked)

@@ -24,6 +24,7 @@
 #include <gp_Parab.hxx>
 #include <gp_Pln.hxx>
 #include <gp_Sphere.hxx>
+#include <gp_Torus.hxx>
 
 namespace cmp
 {
@@ -90,6 +91,31 @@ inline double semiAngle(In& in)
   }
 }
 
+//! A length for the builders of the objects other members are called on: the family of radius() with
+//! fewer negative draws, so that most objects get built (the constructor and setter cases take radius()).
+inline double builtRadius(In& in) { return in.pick(4) == 0 ? radius(in) : std::fabs(in.real()); }
+
+//! A semi-angle the cone constructor accepts: ordinary ones of either sign, and the valid ends of the
+//! range (2 * gp::Resolution(), 1e-300, one and two ulps below pi/2); sometimes any semiAngle() draw.
+inline double validSemiAngle(In& in)
+{
+  static const double kValidEdges[] = {2.0 * DBL_MIN,      1e-300, 1e-8,  1.5707963267948963,
+                                       1.5707963267948961, 1.5,    M_PI_4};
+  switch (in.pick(8))
+  {
+  case 0:
+    return semiAngle(in);
+  case 1:
+    return kValidEdges[in.pick(static_cast<int>(sizeof(kValidEdges) / sizeof(kValidEdges[0])))] *
+           (in.flag() ? 1.0 : -1.0);
+  default:
+  {
+    const double anAngle = 0.01 + 1.55 * in.unitInterval();
+    return in.flag() ? -anAngle : anAngle;
+  }
+  }
+}
+
 } // namespace cmp
 
 namespace CMP_SIDE_NS
@@ -99,7 +125,7 @@ namespace CMP_SIDE_NS
 //! exactly parallel or opposite throws Standard_ConstructionError on both sides.
 inline gp_Ax2 frame2(cmp::In& in)
 {
-  if (in.pick(5) != 0)
+  if (in.pick(8) != 0)
   {
     return ax2(in);
   }
@@ -111,7 +137,7 @@ inline gp_Ax2 frame2(cmp::In& in)
 //! Frames of either handedness, of every kind ax3() gives, and with X (nearly) along the main direction.
 inline gp_Ax3 frame3(cmp::In& in)
 {
-  if (in.pick(5) != 0)
+  if (in.pick(8) != 0)
   {
     return ax3(in);
   }
@@ -178,7 +204,7 @@ inline gp_Circ circ(cmp::In& in)
     return gp_Circ();
   }
   const gp_Ax2 aFrame = frame2(in);
-  return gp_Circ(aFrame, cmp::radius(in));
+  return gp_Circ(aFrame, cmp::builtRadius(in));
 }
 
 //! Ellipses: the radii drawn in order mostly, sometimes as they come (a minor radius beyond the major one
@@ -190,8 +216,8 @@ inline gp_Elips elips(cmp::In& in)
     return gp_Elips();
   }
   const gp_Ax2 aFrame = frame2(in);
-  double aMajor = cmp::radius(in);
-  double aMinor = cmp::radius(in);
+  double aMajor = cmp::builtRadius(in);
+  double aMinor = cmp::builtRadius(in);
   switch (in.pick(8))
   {
   case 0:
@@ -221,8 +247,8 @@ inline gp_Hypr hypr(cmp::In& in)
     return gp_Hypr(); // its minor radius is RealFirst(), a negative number
   }
   const gp_Ax2 aFrame = frame2(in);
-  const double aMajor = cmp::radius(in);
-  return gp_Hypr(aFrame, aMajor, cmp::radius(in));
+  const double aMajor = cmp::builtRadius(in);
+  return gp_Hypr(aFrame, aMajor, cmp::builtRadius(in));
 }
 
 inline gp_Parab parab(cmp::In& in)
@@ -242,7 +268,7 @@ inline gp_Parab parab(cmp::In& in)
   default:
   {
     const gp_Ax2 aFrame = frame2(in);
-    return gp_Parab(aFrame, cmp::radius(in));
+    return gp_Parab(aFrame, cmp::builtRadius(in));
   }
   }
 }
@@ -254,7 +280,7 @@ inline gp_Cylinder cylinder(cmp::In& in)
     return gp_Cylinder();
   }
   const gp_Ax3 aFrame = frame3(in);
-  return gp_Cylinder(aFrame, cmp::radius(in));
+  return gp_Cylinder(aFrame, cmp::builtRadius(in));
 }
 
 inline gp_Cone cone(cmp::In& in)
@@ -264,8 +290,8 @@ inline gp_Cone cone(cmp::In& in)
     return gp_Cone();
   }
   const gp_Ax3 aFrame = frame3(in);
-  const double anAngle = cmp::semiAngle(in);
-  gp_Cone aCone(aFrame, anAngle, cmp::radius(in));
+  const double anAngle = cmp::validSemiAngle(in);
+  gp_Cone aCone(aFrame, anAngle, cmp::builtRadius(in));
   if (in.pick(4) == 0)
   {
     aCone.VReverse(); // the semi-angle changes sign with the axis
@@ -280,7 +306,32 @@ inline gp_Sphere sphere(cmp::In& in)
     return gp_Sphere();
   }
   const gp_Ax3 aFrame = frame3(in);
-  return gp_Sphere(aFrame, cmp::radius(in));
+  return gp_Sphere(aFrame, cmp::builtRadius(in));
+}
+
+//! Tori: radii in any order (a minor radius beyond the major one makes a self-intersecting torus), equal
+//! radii, a null major or minor radius.
+inline gp_Torus torus(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Torus();
+  }
+  const gp_Ax3 aFrame = frame3(in);
+  double aMajor = cmp::builtRadius(in);
+  double aMinor = cmp::builtRadius(in);
+  switch (in.pick(6))
+  {
+  case 0:
+    aMinor = aMajor;
+    break;
+  case 1:
+    aMinor = aMajor + std::fabs(in.ordinary()); // minor beyond major
+    break;
+  default:
+    break;
+  }
+  return gp_Torus(aFrame, aMajor, aMinor);
 }
 
 inline void emit(cmp::Out& out, const gp_Lin& theL) { emit(out, theL.Position()); }
@@ -322,6 +373,12 @@ inline void emit(cmp::Out& out, const gp_Sphere& theS)
 {
   emit(out, theS.Position());
   out.put(theS.Radius());
+}
+inline void emit(cmp::Out& out, const gp_Torus& theT)
+{
+  emit(out, theT.Position());
+  out.put(theT.MajorRadius());
+  out.put(theT.MinorRadius());
 }
 
 //! Runs theStep, which changes theShape in place, and emits theShape after it, also when it throws (a
