@@ -18,8 +18,11 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_COMPARE=ON -DTK
   -DTKMATHLITE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j2 >build-asan/build.log 2>&1 || { tail -50 build-asan/build.log; exit 1; }
 status=0
-# Skipped: the check that an example links nothing but libstdc++, libm and libc (libasan is linked here).
-ctest --test-dir build-asan --output-on-failure -j2 -E '_needs_only_libstdcxx_and_libm$' >build-asan/ctest.log 2>&1 ||
+# Skipped: the check that an example links nothing but libstdc++, libm and libc (libasan is linked here), and the
+# check that docs/bad-inputs.md is current (it runs every case once more to write the table: the report and the
+# per-case tests above already run them sanitized; 7 minutes here for nothing new).
+ctest --test-dir build-asan --output-on-failure -j2 -E '(_needs_only_libstdcxx_and_libm|^compare\.bad_inputs_doc_current)$' \
+  >build-asan/ctest.log 2>&1 ||
   status=$?
 tail -5 build-asan/ctest.log
 

@@ -13,10 +13,16 @@ cd "$(dirname "$0")/../.."
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-# grep -h '_Raise_if' in OCCT's gp_*.hxx in scope: Standard_OutOfRange, Standard_ConstructionError and
-# gp_VectorWithNullMagnitude are the only ones (Standard_DomainError, Standard_RangeError, ... appear only in
-# headers out of scope or in compiled code, which user defines do not reach).
-defines="No_Exception No_Standard_OutOfRange No_Standard_ConstructionError No_gp_VectorWithNullMagnitude"
+# No_Exception, and No_<Class> for every exception class whose _Raise_if check appears in the OCCT headers this
+# library provides (header-inline checks: compiled code is not reached by user defines).
+occt_inc=/usr/include/opencascade
+classes=$(for header in inc/*.hxx; do
+            [ -e "$occt_inc/$(basename "$header")" ] || continue
+            grep -hE '\b[A-Za-z_]+_Raise_if\s*\(' "$occt_inc/$(basename "$header")" | grep -v '^\s*#\s*define' |
+              grep -ohE '\b[A-Za-z_]+_Raise_if\b' || true
+          done | sed 's/_Raise_if$//' | sort -u)
+defines="No_Exception $(for class in $classes; do printf 'No_%s ' "$class"; done)"
+echo "user-side defines, one build each: $defines"
 
 failed=""
 for define in $defines; do
