@@ -349,13 +349,14 @@ inline Standard_Real gp_XYZ::CrossSquareMagnitude(const gp_XYZ& theRight) const
 
 inline void gp_XYZ::CrossCross(const gp_XYZ& theCoord1, const gp_XYZ& theCoord2)
 {
-  // Components of theCoord1 ^ theCoord2, each computed once as in the reference.
-  const Standard_Real aWx = theCoord1.y * theCoord2.z - theCoord1.z * theCoord2.y;
-  const Standard_Real aWy = theCoord1.z * theCoord2.x - theCoord1.x * theCoord2.z;
-  const Standard_Real aWz = theCoord1.x * theCoord2.y - theCoord1.y * theCoord2.x;
-  const Standard_Real aNewX = y * aWz - z * aWy;
-  const Standard_Real aNewY = z * aWx - x * aWz;
-  z = x * aWy - y * aWx;
+  // The components of theCoord1 ^ theCoord2 are written out inside each product, not held in temporaries, and
+  // the products come in this order: where a*b + c is fused, it is fused as in OCCT's inline body.
+  const Standard_Real aNewX = y * (theCoord1.x * theCoord2.y - theCoord1.y * theCoord2.x) -
+                              z * (theCoord1.z * theCoord2.x - theCoord1.x * theCoord2.z);
+  const Standard_Real aNewY = z * (theCoord1.y * theCoord2.z - theCoord1.z * theCoord2.y) -
+                              x * (theCoord1.x * theCoord2.y - theCoord1.y * theCoord2.x);
+  z = x * (theCoord1.z * theCoord2.x - theCoord1.x * theCoord2.z) -
+      y * (theCoord1.y * theCoord2.z - theCoord1.z * theCoord2.y);
   x = aNewX;
   y = aNewY;
 }
