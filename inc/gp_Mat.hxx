@@ -22,12 +22,9 @@ public:
   //! The null matrix (all nine entries +0).
   gp_Mat()
   {
-    for (int aRow = 0; aRow < 3; ++aRow)
-    {
-      myMat[aRow][0] = 0.0;
-      myMat[aRow][1] = 0.0;
-      myMat[aRow][2] = 0.0;
-    }
+    // One chained assignment, as OCCT's inline body (the user's compiler sees the same statements).
+    myMat[0][0] = myMat[0][1] = myMat[0][2] = myMat[1][0] = myMat[1][1] = myMat[1][2] = myMat[2][0] = myMat[2][1] =
+        myMat[2][2] = 0.0;
   }
 
   //! The matrix with the nine entries given row by row (theAij is row i, column j).
@@ -101,10 +98,10 @@ public:
   //! The determinant, expanded along the first row.
   Standard_Real Determinant() const
   {
-    const Standard_Real aMinor1 = myMat[1][1] * myMat[2][2] - myMat[2][1] * myMat[1][2];
-    const Standard_Real aMinor2 = myMat[1][0] * myMat[2][2] - myMat[2][0] * myMat[1][2];
-    const Standard_Real aMinor3 = myMat[1][0] * myMat[2][1] - myMat[2][0] * myMat[1][1];
-    return myMat[0][0] * aMinor1 - myMat[0][1] * aMinor2 + myMat[0][2] * aMinor3;
+    // One expression, as OCCT's inline body: a compiler that fuses a*b + c only within an expression fuses alike.
+    return myMat[0][0] * (myMat[1][1] * myMat[2][2] - myMat[2][1] * myMat[1][2]) -
+           myMat[0][1] * (myMat[1][0] * myMat[2][2] - myMat[2][0] * myMat[1][2]) +
+           myMat[0][2] * (myMat[1][0] * myMat[2][1] - myMat[2][0] * myMat[1][1]);
   }
 
   //! The diagonal (M11, M22, M33) as a triple.
@@ -271,31 +268,46 @@ private:
 inline gp_Mat::gp_Mat(const Standard_Real theA11, const Standard_Real theA12, const Standard_Real theA13,
                       const Standard_Real theA21, const Standard_Real theA22, const Standard_Real theA23,
                       const Standard_Real theA31, const Standard_Real theA32, const Standard_Real theA33)
-    : myMat{{theA11, theA12, theA13}, {theA21, theA22, theA23}, {theA31, theA32, theA33}}
 {
+  // Assigned in the body, row by row, as OCCT's inline constructor does (same statements for the user's compiler).
+  myMat[0][0] = theA11;
+  myMat[0][1] = theA12;
+  myMat[0][2] = theA13;
+  myMat[1][0] = theA21;
+  myMat[1][1] = theA22;
+  myMat[1][2] = theA23;
+  myMat[2][0] = theA31;
+  myMat[2][1] = theA32;
+  myMat[2][2] = theA33;
 }
 
+// The entrywise members below are written out entry by entry, row by row, and the products term by term, in the
+// order of OCCT's inline bodies: where a compiler fuses a*b + c (FMA targets), it then fuses them alike.
 inline void gp_Mat::Add(const gp_Mat& theOther)
 {
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] += theOther.myMat[aRow][aCol];
-    }
-  }
+  myMat[0][0] += theOther.myMat[0][0];
+  myMat[0][1] += theOther.myMat[0][1];
+  myMat[0][2] += theOther.myMat[0][2];
+  myMat[1][0] += theOther.myMat[1][0];
+  myMat[1][1] += theOther.myMat[1][1];
+  myMat[1][2] += theOther.myMat[1][2];
+  myMat[2][0] += theOther.myMat[2][0];
+  myMat[2][1] += theOther.myMat[2][1];
+  myMat[2][2] += theOther.myMat[2][2];
 }
 
 inline gp_Mat gp_Mat::Added(const gp_Mat& theOther) const
 {
   gp_Mat aSum;
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      aSum.myMat[aRow][aCol] = myMat[aRow][aCol] + theOther.myMat[aRow][aCol];
-    }
-  }
+  aSum.myMat[0][0] = myMat[0][0] + theOther.myMat[0][0];
+  aSum.myMat[0][1] = myMat[0][1] + theOther.myMat[0][1];
+  aSum.myMat[0][2] = myMat[0][2] + theOther.myMat[0][2];
+  aSum.myMat[1][0] = myMat[1][0] + theOther.myMat[1][0];
+  aSum.myMat[1][1] = myMat[1][1] + theOther.myMat[1][1];
+  aSum.myMat[1][2] = myMat[1][2] + theOther.myMat[1][2];
+  aSum.myMat[2][0] = myMat[2][0] + theOther.myMat[2][0];
+  aSum.myMat[2][1] = myMat[2][1] + theOther.myMat[2][1];
+  aSum.myMat[2][2] = myMat[2][2] + theOther.myMat[2][2];
   return aSum;
 }
 
@@ -308,13 +320,15 @@ TKMATHLITE_CHECKED_INLINE void gp_Mat::Divide(const Standard_Real theScalar)
   }
   Standard_ConstructionError_Raise_if(aMagnitude <= gp::Resolution(), "gp_Mat::Divide: null divisor");
   const Standard_Real aFactor = 1.0 / theScalar;
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] *= aFactor;
-    }
-  }
+  myMat[0][0] *= aFactor;
+  myMat[0][1] *= aFactor;
+  myMat[0][2] *= aFactor;
+  myMat[1][0] *= aFactor;
+  myMat[1][1] *= aFactor;
+  myMat[1][2] *= aFactor;
+  myMat[2][0] *= aFactor;
+  myMat[2][1] *= aFactor;
+  myMat[2][2] *= aFactor;
 }
 
 TKMATHLITE_CHECKED_INLINE gp_Mat gp_Mat::Divided(const Standard_Real theScalar) const
@@ -327,115 +341,135 @@ TKMATHLITE_CHECKED_INLINE gp_Mat gp_Mat::Divided(const Standard_Real theScalar) 
   Standard_ConstructionError_Raise_if(aMagnitude <= gp::Resolution(), "gp_Mat::Divided: null divisor");
   gp_Mat aQuotient;
   const Standard_Real aFactor = 1.0 / theScalar;
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      aQuotient.myMat[aRow][aCol] = myMat[aRow][aCol] * aFactor;
-    }
-  }
+  aQuotient.myMat[0][0] = myMat[0][0] * aFactor;
+  aQuotient.myMat[0][1] = myMat[0][1] * aFactor;
+  aQuotient.myMat[0][2] = myMat[0][2] * aFactor;
+  aQuotient.myMat[1][0] = myMat[1][0] * aFactor;
+  aQuotient.myMat[1][1] = myMat[1][1] * aFactor;
+  aQuotient.myMat[1][2] = myMat[1][2] * aFactor;
+  aQuotient.myMat[2][0] = myMat[2][0] * aFactor;
+  aQuotient.myMat[2][1] = myMat[2][1] * aFactor;
+  aQuotient.myMat[2][2] = myMat[2][2] * aFactor;
   return aQuotient;
 }
 
 inline void gp_Mat::Multiply(const gp_Mat& theOther)
 {
-  Standard_Real aProd[3][3];
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      aProd[aRow][aCol] = myMat[aRow][0] * theOther.myMat[0][aCol] + myMat[aRow][1] * theOther.myMat[1][aCol] +
-                          myMat[aRow][2] * theOther.myMat[2][aCol];
-    }
-  }
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] = aProd[aRow][aCol];
-    }
-  }
+  // Every entry of the product is computed before the first one is stored (theOther may be this matrix).
+  const Standard_Real(&aL)[3][3] = myMat;
+  const Standard_Real(&aR)[3][3] = theOther.myMat;
+  const Standard_Real aP00 = aL[0][0] * aR[0][0] + aL[0][1] * aR[1][0] + aL[0][2] * aR[2][0];
+  const Standard_Real aP01 = aL[0][0] * aR[0][1] + aL[0][1] * aR[1][1] + aL[0][2] * aR[2][1];
+  const Standard_Real aP02 = aL[0][0] * aR[0][2] + aL[0][1] * aR[1][2] + aL[0][2] * aR[2][2];
+  const Standard_Real aP10 = aL[1][0] * aR[0][0] + aL[1][1] * aR[1][0] + aL[1][2] * aR[2][0];
+  const Standard_Real aP11 = aL[1][0] * aR[0][1] + aL[1][1] * aR[1][1] + aL[1][2] * aR[2][1];
+  const Standard_Real aP12 = aL[1][0] * aR[0][2] + aL[1][1] * aR[1][2] + aL[1][2] * aR[2][2];
+  const Standard_Real aP20 = aL[2][0] * aR[0][0] + aL[2][1] * aR[1][0] + aL[2][2] * aR[2][0];
+  const Standard_Real aP21 = aL[2][0] * aR[0][1] + aL[2][1] * aR[1][1] + aL[2][2] * aR[2][1];
+  const Standard_Real aP22 = aL[2][0] * aR[0][2] + aL[2][1] * aR[1][2] + aL[2][2] * aR[2][2];
+  myMat[0][0] = aP00;
+  myMat[0][1] = aP01;
+  myMat[0][2] = aP02;
+  myMat[1][0] = aP10;
+  myMat[1][1] = aP11;
+  myMat[1][2] = aP12;
+  myMat[2][0] = aP20;
+  myMat[2][1] = aP21;
+  myMat[2][2] = aP22;
 }
 
 inline void gp_Mat::PreMultiply(const gp_Mat& theOther)
 {
-  Standard_Real aProd[3][3];
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      aProd[aRow][aCol] = theOther.myMat[aRow][0] * myMat[0][aCol] + theOther.myMat[aRow][1] * myMat[1][aCol] +
-                          theOther.myMat[aRow][2] * myMat[2][aCol];
-    }
-  }
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] = aProd[aRow][aCol];
-    }
-  }
+  // As Multiply, with theOther on the left.
+  const Standard_Real(&aL)[3][3] = theOther.myMat;
+  const Standard_Real(&aR)[3][3] = myMat;
+  const Standard_Real aP00 = aL[0][0] * aR[0][0] + aL[0][1] * aR[1][0] + aL[0][2] * aR[2][0];
+  const Standard_Real aP01 = aL[0][0] * aR[0][1] + aL[0][1] * aR[1][1] + aL[0][2] * aR[2][1];
+  const Standard_Real aP02 = aL[0][0] * aR[0][2] + aL[0][1] * aR[1][2] + aL[0][2] * aR[2][2];
+  const Standard_Real aP10 = aL[1][0] * aR[0][0] + aL[1][1] * aR[1][0] + aL[1][2] * aR[2][0];
+  const Standard_Real aP11 = aL[1][0] * aR[0][1] + aL[1][1] * aR[1][1] + aL[1][2] * aR[2][1];
+  const Standard_Real aP12 = aL[1][0] * aR[0][2] + aL[1][1] * aR[1][2] + aL[1][2] * aR[2][2];
+  const Standard_Real aP20 = aL[2][0] * aR[0][0] + aL[2][1] * aR[1][0] + aL[2][2] * aR[2][0];
+  const Standard_Real aP21 = aL[2][0] * aR[0][1] + aL[2][1] * aR[1][1] + aL[2][2] * aR[2][1];
+  const Standard_Real aP22 = aL[2][0] * aR[0][2] + aL[2][1] * aR[1][2] + aL[2][2] * aR[2][2];
+  myMat[0][0] = aP00;
+  myMat[0][1] = aP01;
+  myMat[0][2] = aP02;
+  myMat[1][0] = aP10;
+  myMat[1][1] = aP11;
+  myMat[1][2] = aP12;
+  myMat[2][0] = aP20;
+  myMat[2][1] = aP21;
+  myMat[2][2] = aP22;
 }
 
 inline gp_Mat gp_Mat::Multiplied(const Standard_Real theScalar) const
 {
   gp_Mat aScaled;
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      aScaled.myMat[aRow][aCol] = theScalar * myMat[aRow][aCol];
-    }
-  }
+  aScaled.myMat[0][0] = theScalar * myMat[0][0];
+  aScaled.myMat[0][1] = theScalar * myMat[0][1];
+  aScaled.myMat[0][2] = theScalar * myMat[0][2];
+  aScaled.myMat[1][0] = theScalar * myMat[1][0];
+  aScaled.myMat[1][1] = theScalar * myMat[1][1];
+  aScaled.myMat[1][2] = theScalar * myMat[1][2];
+  aScaled.myMat[2][0] = theScalar * myMat[2][0];
+  aScaled.myMat[2][1] = theScalar * myMat[2][1];
+  aScaled.myMat[2][2] = theScalar * myMat[2][2];
   return aScaled;
 }
 
 inline void gp_Mat::Multiply(const Standard_Real theScalar)
 {
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] *= theScalar;
-    }
-  }
+  myMat[0][0] *= theScalar;
+  myMat[0][1] *= theScalar;
+  myMat[0][2] *= theScalar;
+  myMat[1][0] *= theScalar;
+  myMat[1][1] *= theScalar;
+  myMat[1][2] *= theScalar;
+  myMat[2][0] *= theScalar;
+  myMat[2][1] *= theScalar;
+  myMat[2][2] *= theScalar;
 }
 
 inline void gp_Mat::Subtract(const gp_Mat& theOther)
 {
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      myMat[aRow][aCol] -= theOther.myMat[aRow][aCol];
-    }
-  }
+  myMat[0][0] -= theOther.myMat[0][0];
+  myMat[0][1] -= theOther.myMat[0][1];
+  myMat[0][2] -= theOther.myMat[0][2];
+  myMat[1][0] -= theOther.myMat[1][0];
+  myMat[1][1] -= theOther.myMat[1][1];
+  myMat[1][2] -= theOther.myMat[1][2];
+  myMat[2][0] -= theOther.myMat[2][0];
+  myMat[2][1] -= theOther.myMat[2][1];
+  myMat[2][2] -= theOther.myMat[2][2];
 }
 
 inline gp_Mat gp_Mat::Subtracted(const gp_Mat& theOther) const
 {
   gp_Mat aDiff;
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = 0; aCol < 3; ++aCol)
-    {
-      aDiff.myMat[aRow][aCol] = myMat[aRow][aCol] - theOther.myMat[aRow][aCol];
-    }
-  }
+  aDiff.myMat[0][0] = myMat[0][0] - theOther.myMat[0][0];
+  aDiff.myMat[0][1] = myMat[0][1] - theOther.myMat[0][1];
+  aDiff.myMat[0][2] = myMat[0][2] - theOther.myMat[0][2];
+  aDiff.myMat[1][0] = myMat[1][0] - theOther.myMat[1][0];
+  aDiff.myMat[1][1] = myMat[1][1] - theOther.myMat[1][1];
+  aDiff.myMat[1][2] = myMat[1][2] - theOther.myMat[1][2];
+  aDiff.myMat[2][0] = myMat[2][0] - theOther.myMat[2][0];
+  aDiff.myMat[2][1] = myMat[2][1] - theOther.myMat[2][1];
+  aDiff.myMat[2][2] = myMat[2][2] - theOther.myMat[2][2];
   return aDiff;
 }
 
 inline void gp_Mat::Transpose()
 {
-  for (int aRow = 0; aRow < 3; ++aRow)
-  {
-    for (int aCol = aRow + 1; aCol < 3; ++aCol)
-    {
-      const Standard_Real aSwap = myMat[aRow][aCol];
-      myMat[aRow][aCol] = myMat[aCol][aRow];
-      myMat[aCol][aRow] = aSwap;
-    }
-  }
+  Standard_Real aSwap = myMat[0][1];
+  myMat[0][1] = myMat[1][0];
+  myMat[1][0] = aSwap;
+  aSwap = myMat[0][2];
+  myMat[0][2] = myMat[2][0];
+  myMat[2][0] = aSwap;
+  aSwap = myMat[1][2];
+  myMat[1][2] = myMat[2][1];
+  myMat[2][1] = aSwap;
 }
 
 //! theScalar times every entry of theMat3D.
