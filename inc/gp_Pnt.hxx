@@ -190,14 +190,21 @@ inline Standard_Real gp_Pnt::Distance(const gp_Pnt& theOther) const { return __b
 
 inline Standard_Real gp_Pnt::SquareDistance(const gp_Pnt& theOther) const
 {
-  // Accumulated from +0, one coordinate at a time, as the reference does.
+  // Accumulated from +0, one coordinate at a time, and each step as its own statement (difference, square, sum)
+  // as in OCCT's inline body: a compiler that fuses a*b + c only within a statement then fuses nothing here.
   Standard_Real aSum = 0.0;
-  Standard_Real aDelta = myXYZ.X() - theOther.myXYZ.X();
-  aSum += aDelta * aDelta;
-  aDelta = myXYZ.Y() - theOther.myXYZ.Y();
-  aSum += aDelta * aDelta;
-  aDelta = myXYZ.Z() - theOther.myXYZ.Z();
-  aSum += aDelta * aDelta;
+  Standard_Real aDelta = myXYZ.X();
+  aDelta -= theOther.myXYZ.X();
+  aDelta *= aDelta;
+  aSum += aDelta;
+  aDelta = myXYZ.Y();
+  aDelta -= theOther.myXYZ.Y();
+  aDelta *= aDelta;
+  aSum += aDelta;
+  aDelta = myXYZ.Z();
+  aDelta -= theOther.myXYZ.Z();
+  aDelta *= aDelta;
+  aSum += aDelta;
   return aSum;
 }
 
