@@ -265,12 +265,12 @@ inline void gp_Quaternion::Scale(const Standard_Real theScale)
 
 inline gp_Quaternion gp_Quaternion::Multiplied(const gp_Quaternion& theOther) const
 {
-  // Each component is summed left to right; vector part = w*v' + w'*v + v x v', scalar = ww' - v.v'.
-  const Standard_Real aPx = myW * theOther.myX + myX * theOther.myW + myY * theOther.myZ - myZ * theOther.myY;
-  const Standard_Real aPy = myW * theOther.myY + myY * theOther.myW + myZ * theOther.myX - myX * theOther.myZ;
-  const Standard_Real aPz = myW * theOther.myZ + myZ * theOther.myW + myX * theOther.myY - myY * theOther.myX;
-  const Standard_Real aPw = myW * theOther.myW - myX * theOther.myX - myY * theOther.myY - myZ * theOther.myZ;
-  return gp_Quaternion(aPx, aPy, aPz, aPw);
+  // Vector part w*v' + w'*v + v x v', scalar part ww' - v.v', each summed left to right; the four components are
+  // the constructor's arguments (no temporaries), as in OCCT's inline body, so that FMA contraction is alike.
+  return gp_Quaternion(myW * theOther.myX + myX * theOther.myW + myY * theOther.myZ - myZ * theOther.myY,
+                       myW * theOther.myY + myY * theOther.myW + myZ * theOther.myX - myX * theOther.myZ,
+                       myW * theOther.myZ + myZ * theOther.myW + myX * theOther.myY - myY * theOther.myX,
+                       myW * theOther.myW - myX * theOther.myX - myY * theOther.myY - myZ * theOther.myZ);
 }
 
 inline void gp_Quaternion::Add(const gp_Quaternion& theOther)
