@@ -209,29 +209,32 @@ inline gp_Trsf::gp_Trsf() : myScale(1.0), myForm(gp_Identity), myMatrix(1, 0, 0,
 {
 }
 
+// The setters below assign the fields in the order of OCCT's inline bodies (form, scale, then matrix and
+// translation), so that the user's compiler sees the same statements.
 inline void gp_Trsf::SetMirror(const gp_Pnt& theP)
 {
   // x -> -x + 2P: the identity matrix with scale -1, and twice the centre as translation.
-  myMatrix.SetIdentity();
-  myLoc = theP.XYZ().Multiplied(2.0);
-  myScale = -1.0;
   myForm = gp_PntMirror;
+  myScale = -1.0;
+  myLoc = theP.XYZ();
+  myMatrix.SetIdentity();
+  myLoc.Multiply(2.0);
 }
 
 inline void gp_Trsf::SetTranslation(const gp_Vec& theV)
 {
-  myLoc = theV.XYZ();
-  myMatrix.SetIdentity();
-  myScale = 1.0;
   myForm = gp_Translation;
+  myScale = 1.0;
+  myMatrix.SetIdentity();
+  myLoc = theV.XYZ();
 }
 
 inline void gp_Trsf::SetTranslation(const gp_Pnt& theP1, const gp_Pnt& theP2)
 {
-  myLoc = theP2.XYZ() - theP1.XYZ();
-  myMatrix.SetIdentity();
-  myScale = 1.0;
   myForm = gp_Translation;
+  myScale = 1.0;
+  myMatrix.SetIdentity();
+  myLoc = theP2.XYZ().Subtracted(theP1.XYZ());
 }
 
 TKMATHLITE_CHECKED_INLINE Standard_Real gp_Trsf::Value(const Standard_Integer theRow,
