@@ -199,56 +199,60 @@ private:
   gp_Dir vxdir;
 };
 
+// The two setters below keep OCCT's branch layout (the special case first, every assignment where OCCT makes
+// it): on FMA targets the user's compiler then vectorises and fuses the cross products alike.
 TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetAxis(const gp_Ax1& theA1)
 {
   const Standard_Real aCos = theA1.Direction() * vxdir;
-  const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
-  if (!isAlongOldX)
+  if (Abs(Abs(aCos) - 1.) <= Precision::Angular())
+  {
+    // The new N is (anti)parallel to the old X, which cannot be projected: hand the roles on.
+    if (aCos > 0.)
+    {
+      vxdir = vydir;
+      vydir = axis.Direction();
+      axis = theA1;
+    }
+    else
+    {
+      vxdir = axis.Direction();
+      axis = theA1;
+    }
+  }
+  else
   {
     // General case: re-project the old X onto the new XY plane.
     axis = theA1;
     vxdir = axis.Direction().CrossCrossed(vxdir, axis.Direction());
     vydir = axis.Direction().Crossed(vxdir);
-    return;
   }
-  // The new N is (anti)parallel to the old X, which cannot be projected: hand the roles on.
-  const gp_Dir anOldN = axis.Direction();
-  if (aCos > 0.)
-  {
-    vxdir = vydir;
-    vydir = anOldN;
-  }
-  else
-  {
-    vxdir = anOldN;
-  }
-  axis = theA1;
 }
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax2::SetDirection(const gp_Dir& theV)
 {
   const Standard_Real aCos = theV * vxdir;
-  const Standard_Boolean isAlongOldX = Abs(Abs(aCos) - 1.) <= Precision::Angular();
-  if (!isAlongOldX)
+  if (Abs(Abs(aCos) - 1.) <= Precision::Angular())
+  {
+    // The new N is (anti)parallel to the old X, which cannot be projected: hand the roles on.
+    if (aCos > 0.)
+    {
+      vxdir = vydir;
+      vydir = axis.Direction();
+      axis.SetDirection(theV);
+    }
+    else
+    {
+      vxdir = axis.Direction();
+      axis.SetDirection(theV);
+    }
+  }
+  else
   {
     // General case: re-project the old X onto the new XY plane.
     axis.SetDirection(theV);
     vxdir = theV.CrossCrossed(vxdir, theV);
     vydir = theV.Crossed(vxdir);
-    return;
   }
-  // The new N is (anti)parallel to the old X, which cannot be projected: hand the roles on.
-  const gp_Dir anOldN = axis.Direction();
-  if (aCos > 0.)
-  {
-    vxdir = vydir;
-    vydir = anOldN;
-  }
-  else
-  {
-    vxdir = anOldN;
-  }
-  axis.SetDirection(theV);
 }
 
 inline Standard_Boolean gp_Ax2::IsCoplanar(const gp_Ax2& theOther, const Standard_Real theLinearTolerance,

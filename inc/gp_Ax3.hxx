@@ -219,76 +219,100 @@ TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetAxis(const gp_Ax1& theA1)
   SetDirection(theA1.Direction());
 }
 
+// The three setters below keep OCCT's branch layout (the special case first, every assignment where OCCT makes
+// it): on FMA targets the user's compiler then vectorises and fuses the cross products alike.
 TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetDirection(const gp_Dir& theV)
 {
   const Standard_Real aCos = theV.Dot(vxdir);
-  const Standard_Boolean isAlongOldX = 1. - Abs(aCos) <= Precision::Angular();
-  if (!isAlongOldX)
+  if (1. - Abs(aCos) <= Precision::Angular())
   {
-    // General case: re-project the old X, then rebuild Y with the handedness it had before.
-    const Standard_Boolean isRightHanded = Direct();
+    // The new N is (anti)parallel to the old X: hand the roles on.
+    if (aCos > 0)
+    {
+      vxdir = vydir;
+      vydir = axis.Direction();
+    }
+    else
+    {
+      vxdir = axis.Direction();
+    }
     axis.SetDirection(theV);
-    vxdir = theV.CrossCrossed(vxdir, theV);
-    vydir = isRightHanded ? theV.Crossed(vxdir) : vxdir.Crossed(theV);
-    return;
-  }
-  // theV is (anti)parallel to the old X: the roles of the old axes are passed along instead.
-  const gp_Dir anOldN = axis.Direction();
-  if (aCos > 0)
-  {
-    vxdir = vydir;
-    vydir = anOldN;
   }
   else
   {
-    vxdir = anOldN;
+    // Re-project the old X; Y keeps the handedness the system had.
+    const Standard_Boolean isRightHanded = Direct();
+    axis.SetDirection(theV);
+    vxdir = theV.CrossCrossed(vxdir, theV);
+    if (isRightHanded)
+    {
+      vydir = theV.Crossed(vxdir);
+    }
+    else
+    {
+      vydir = vxdir.Crossed(theV);
+    }
   }
-  axis.SetDirection(theV);
 }
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetXDirection(const gp_Dir& theVx)
 {
   const Standard_Real aCos = theVx.Dot(axis.Direction());
-  const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
-  if (!isAlongN)
+  if (1. - Abs(aCos) <= Precision::Angular())
   {
-    // General case: project theVx on the XY plane, rebuild Y with the same handedness.
+    // theVx along N: the old X becomes N (Y flips when theVx points along N), theVx becomes X.
+    if (aCos > 0)
+    {
+      axis.SetDirection(vxdir);
+      vydir = -vydir;
+    }
+    else
+    {
+      axis.SetDirection(vxdir);
+    }
+    vxdir = theVx;
+  }
+  else
+  {
     const Standard_Boolean isRightHanded = Direct();
     vxdir = axis.Direction().CrossCrossed(theVx, axis.Direction());
-    vydir = isRightHanded ? axis.Direction().Crossed(vxdir) : vxdir.Crossed(axis.Direction());
-    return;
+    if (isRightHanded)
+    {
+      vydir = axis.Direction().Crossed(vxdir);
+    }
+    else
+    {
+      vydir = vxdir.Crossed(axis.Direction());
+    }
   }
-  // theVx is (anti)parallel to N: the old X takes N's place; Y flips when theVx points along N.
-  axis.SetDirection(vxdir);
-  if (aCos > 0)
-  {
-    vydir = -vydir;
-  }
-  vxdir = theVx;
 }
 
 TKMATHLITE_CHECKED_INLINE void gp_Ax3::SetYDirection(const gp_Dir& theVy)
 {
   const Standard_Real aCos = theVy.Dot(axis.Direction());
-  const Standard_Boolean isAlongN = 1. - Abs(aCos) <= Precision::Angular();
-  if (isAlongN)
+  if (1. - Abs(aCos) <= Precision::Angular())
   {
-    // theVy is (anti)parallel to N: the old Y takes N's place; X flips when theVy points along N.
-    axis.SetDirection(vydir);
+    // theVy along N: the old Y becomes N (X flips when theVy points along N), theVy becomes Y.
     if (aCos > 0)
     {
+      axis.SetDirection(vydir);
       vxdir = -vxdir;
     }
+    else
+    {
+      axis.SetDirection(vydir);
+    }
     vydir = theVy;
-    return;
   }
-  // General case: X from theVy x N, Y from N x X, then X turned back for a left-handed frame.
-  const Standard_Boolean wasLeftHanded = !Direct();
-  vxdir = theVy.Crossed(axis.Direction());
-  vydir = axis.Direction().Crossed(vxdir);
-  if (wasLeftHanded)
+  else
   {
-    vxdir.Reverse();
+    const Standard_Boolean isRightHanded = Direct();
+    vxdir = theVy.Crossed(axis.Direction());
+    vydir = (axis.Direction()).Crossed(vxdir);
+    if (!isRightHanded)
+    {
+      vxdir.Reverse();
+    }
   }
 }
 
