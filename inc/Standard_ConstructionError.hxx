@@ -13,7 +13,7 @@
 #else
 #define Standard_ConstructionError_Raise_if(CONDITION, MESSAGE)                                                        \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_ConstructionError>(MESSAGE);
+    throw Standard_ConstructionError(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

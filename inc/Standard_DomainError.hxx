@@ -12,7 +12,7 @@
 #else
 #define Standard_DomainError_Raise_if(CONDITION, MESSAGE)                                                              \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_DomainError>(MESSAGE);
+    throw Standard_DomainError(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

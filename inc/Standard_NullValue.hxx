@@ -12,7 +12,7 @@
 #else
 #define Standard_NullValue_Raise_if(CONDITION, MESSAGE)                                                                \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_NullValue>(MESSAGE);
+    throw Standard_NullValue(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

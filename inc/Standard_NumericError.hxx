@@ -12,7 +12,7 @@
 #else
 #define Standard_NumericError_Raise_if(CONDITION, MESSAGE)                                                             \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_NumericError>(MESSAGE);
+    throw Standard_NumericError(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

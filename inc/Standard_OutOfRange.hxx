@@ -9,7 +9,7 @@
 //! Throws Standard_OutOfRange when CONDITION holds, whatever the No_Exception family says.
 #define Standard_OutOfRange_Always_Raise_if(CONDITION, MESSAGE)                                                        \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_OutOfRange>(MESSAGE);
+    throw Standard_OutOfRange(MESSAGE);
 
 //! Throws Standard_OutOfRange when CONDITION holds, unless No_Exception or No_Standard_OutOfRange is defined.
 #if defined(No_Exception) || defined(No_Standard_OutOfRange)

@@ -12,7 +12,7 @@
 #else
 #define Standard_RangeError_Raise_if(CONDITION, MESSAGE)                                                               \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_RangeError>(MESSAGE);
+    throw Standard_RangeError(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

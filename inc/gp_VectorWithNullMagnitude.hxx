@@ -13,7 +13,7 @@
 #else
 #define gp_VectorWithNullMagnitude_Raise_if(CONDITION, MESSAGE)                                                        \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<gp_VectorWithNullMagnitude>(MESSAGE);
+    throw gp_VectorWithNullMagnitude(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN
