@@ -7,8 +7,8 @@ headers mark those members TKMATHLITE_CHECKED_INLINE, forced inline when the lib
 them without trusting the marks and checks that no library object still calls one:
 
 1. one file including every public header, compiled at -O0 with -fkeep-inline-functions as user code: every
-   header-inline function gets a body; those that call TKMathLite_ThrowFailure, directly or through another
-   header-inline function, are the members that can throw;
+   header-inline function gets a body; those that throw (a call to __cxa_throw), directly or through another
+   header-inline function, are the members that can throw (the exception classes' own members aside);
 2. every src/*.cxx compiled at -O0 as the library is (TKMATHLITE_BUILDING_LIBRARY): -O0 inlines nothing but
    always_inline functions, so a call left to one of those members is a member the marks missed.
 
@@ -30,7 +30,8 @@ import sys
 FLAGS = ["-std=c++17", "-O0", "-w", "-ffp-contract=off"]
 FUNCTION = re.compile(r"^[0-9a-f]+ <(.*)>:$")
 CALL = re.compile(r"R_X86_64_(?:PLT32|PC32)\s+(.*?)(?:[-+]0x[0-9a-f]+)?$")
-THROWER = "TKMathLite_ThrowFailure"
+THROWER = "__cxa_throw"
+EXCEPTION_CLASS = re.compile(r"DEFINE_STANDARD_EXCEPTION\((\w+)")
 
 
 def calls_of(theObject):
@@ -74,7 +75,12 @@ def throwing_members(theCompiler, theRoot, theWork):
             if aName not in aThrowing and aCallees & aThrowing:
                 aThrowing.add(aName)
                 aGrown = True
-    return {aName for aName in aThrowing if THROWER not in aName}
+    aClasses = {"Standard_Failure"}
+    for aHeader in aHeaders:
+        with open(os.path.join(theRoot, "inc", aHeader)) as aFile:
+            aClasses.update(EXCEPTION_CLASS.findall(aFile.read()))
+    return {aName for aName in aThrowing
+            if not any(aName.startswith(aClass + "::") for aClass in aClasses)}
 
 
 def main():
