@@ -17,7 +17,7 @@ tkmathlite_clone_library(tkml_cmp_clone_lib SHIPPED)
 
 # Side-neutral harness: registry, comparison of records, input draws.
 add_library(tkml_cmp_core OBJECT harness/Compare_Registry.cxx)
-target_include_directories(tkml_cmp_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tkml_cmp_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
 # The cases, against OCCT (tkml_cmp_occt) and against the clone (tkml_cmp_clone), compiled as user code.
 tkmathlite_two_sided(tkml_cmp SIDE_MACRO CMP_SIDE SOURCES ${TKML_CMP_CASES} INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}

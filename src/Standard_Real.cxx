@@ -8,12 +8,12 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "Standard_Integer.hxx"
 #include "Standard_NullValue.hxx"
 #include "Standard_NumericError.hxx"
 #include "Standard_RangeError.hxx"
+#include "TKMathLite_Bits.hxx"
 
 TKMATHLITE_NS_BEGIN
 
@@ -51,21 +51,6 @@ Standard_Real approxArcFromEnd(const Standard_Real theT)
   return aPoly / std::sqrt(2.0 * theT);
 }
 
-//! The 64 bits of a double, as an unsigned integer.
-std::uint64_t bitsOf(const Standard_Real theValue)
-{
-  std::uint64_t aBits = 0;
-  std::memcpy(&aBits, &theValue, sizeof(aBits));
-  return aBits;
-}
-
-Standard_Real realOfBits(const std::uint64_t theBits)
-{
-  Standard_Real aValue = 0.0;
-  std::memcpy(&aValue, &theBits, sizeof(aValue));
-  return aValue;
-}
-
 // The throws of the hot helpers (ATan2, Sqrt, ACos, ASin) live in these out-of-line functions, so
 // that what remains of each helper is a comparison and a libm call: small enough for the compiler to
 // inline it into its callers, into user code too when the library is linked with -flto.
@@ -89,7 +74,7 @@ Standard_Integer HashCode(const Standard_Real theReal, const Standard_Integer th
     throw Standard_RangeError("Try to apply HashCode method with negative or null argument.");
   }
   // Fold the two 32-bit halves together, then hash that as an integer (the sign bit drops out there).
-  const std::uint64_t aBits = bitsOf(theReal);
+  const std::uint64_t aBits = TKMathLite_Bits::BitsOf(theReal);
   const std::uint32_t aFolded = static_cast<std::uint32_t>(aBits) ^ static_cast<std::uint32_t>(aBits >> 32);
   return HashCode(static_cast<Standard_Integer>(aFolded), theUpperBound);
 }
@@ -159,8 +144,8 @@ Standard_Real NextAfter(const Standard_Real theX, const Standard_Real theY)
     return theX;
   }
   const Standard_Boolean isAwayFromZero = theX > 0.0 ? (theY > theX) : (theY < theX);
-  const std::uint64_t aBits = bitsOf(theX);
-  return realOfBits(isAwayFromZero ? aBits + 1 : aBits - 1);
+  const std::uint64_t aBits = TKMathLite_Bits::BitsOf(theX);
+  return TKMathLite_Bits::RealOfBits(isAwayFromZero ? aBits + 1 : aBits - 1);
 }
 
 Standard_Real Sign(const Standard_Real theA, const Standard_Real theB)

@@ -7,69 +7,36 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <string>
+
+#include "TKMathLite_Bits.hxx"
 
 namespace tkml_test
 {
 //! "0x1.921fb54442d18p+0" style.
-inline std::string hex(double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
-  return aBuffer;
-}
+inline std::string hex(double theValue) { return TKMathLite_Bits::HexText(theValue); }
 
 //! The 64 bits of the double, as stored.
-inline std::uint64_t bits(double theValue)
-{
-  std::uint64_t aBits = 0;
-  std::memcpy(&aBits, &theValue, sizeof(aBits));
-  return aBits;
-}
+inline std::uint64_t bits(double theValue) { return TKMathLite_Bits::BitsOf(theValue); }
 
 //! Units in the last place between two doubles (-0 and +0 are one apart); 0 for two NaNs.
-inline std::uint64_t ulps(double theA, double theB)
-{
-  if (std::isnan(theA) || std::isnan(theB))
-  {
-    return (std::isnan(theA) && std::isnan(theB)) ? 0 : UINT64_MAX;
-  }
-  const auto anOrdered = [](double theValue)
-  {
-    std::uint64_t aBits = 0;
-    std::memcpy(&aBits, &theValue, sizeof(aBits));
-    return (aBits >> 63) != 0 ? -static_cast<std::int64_t>(aBits & 0x7fffffffffffffffULL) - 1
-                              : static_cast<std::int64_t>(aBits);
-  };
-  const std::int64_t aA = anOrdered(theA), aB = anOrdered(theB);
-  return aA > aB ? static_cast<std::uint64_t>(aA - aB) : static_cast<std::uint64_t>(aB - aA);
-}
+inline std::uint64_t ulps(double theA, double theB) { return TKMathLite_Bits::UlpDistance(theA, theB); }
 
 //! "expected 0x1p+0, got 0x1.0000000000001p+0, 1 ulp" ("NaN vs number" in place of the distance), for the
 //! failure messages of tolerance checks.
 inline std::string describe(double theExpected, double theActual)
 {
-  const std::uint64_t aDistance = ulps(theExpected, theActual);
-  return "expected " + hex(theExpected) + ", got " + hex(theActual) + ", " +
-         (aDistance == UINT64_MAX ? std::string("NaN vs number") : std::to_string(aDistance) + " ulp");
+  return TKMathLite_Bits::DescribeDifference(theExpected, theActual);
 }
 
 //! Success when the two doubles are the same bits (any NaN matches any NaN).
 inline testing::AssertionResult sameBits(double theExpected, double theActual)
 {
-  const std::uint64_t aDistance = ulps(theExpected, theActual);
-  if (aDistance == 0 && std::signbit(theExpected) == std::signbit(theActual))
+  if (TKMathLite_Bits::SameBitsOrBothNaN(theExpected, theActual))
   {
     return testing::AssertionSuccess();
   }
-  if (std::isnan(theExpected) && std::isnan(theActual))
-  {
-    return testing::AssertionSuccess();
-  }
-  return testing::AssertionFailure() << "expected " << hex(theExpected) << ", got " << hex(theActual) << ", "
-                                     << (aDistance == UINT64_MAX ? std::string("NaN vs number")
-                                                                 : std::to_string(aDistance) + " ulp");
+  return testing::AssertionFailure() << describe(theExpected, theActual);
 }
 
 //! Success when the two doubles are the same 64 bits. Stricter than sameBits for NaN only: two NaNs must also
@@ -113,6 +80,27 @@ testing::AssertionResult sameCoords(const TheCoords& theValue, double theX, doub
     if (!aResult)
     {
       return testing::AssertionFailure() << "coordinate " << (i + 1) << ": " << aResult.message();
+    }
+  }
+  return testing::AssertionSuccess();
+}
+//! Success when each component X, Y, Z, W of theActual is within theTol of theExpected's (a NaN component
+//! fails), for anything with those four accessors (gp_Quaternion); the message shows both in hex.
+template <class TheQuaternion>
+testing::AssertionResult nearQuat(const TheQuaternion& theExpected, const TheQuaternion& theActual, double theTol)
+{
+  const double anExpected[4] = {theExpected.X(), theExpected.Y(), theExpected.Z(), theExpected.W()};
+  const double anActual[4] = {theActual.X(), theActual.Y(), theActual.Z(), theActual.W()};
+  for (int aC = 0; aC < 4; ++aC)
+  {
+    if (!(std::fabs(anActual[aC] - anExpected[aC]) <= theTol))
+    {
+      return testing::AssertionFailure() << "component "
+                                         << "xyzw"[aC] << ": expected (" << hex(anExpected[0]) << ", "
+                                         << hex(anExpected[1]) << ", " << hex(anExpected[2]) << ", "
+                                         << hex(anExpected[3]) << "), got (" << hex(anActual[0]) << ", "
+                                         << hex(anActual[1]) << ", " << hex(anActual[2]) << ", " << hex(anActual[3])
+                                         << ") (tolerance " << hex(theTol) << ")";
     }
   }
   return testing::AssertionSuccess();

@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -22,12 +22,7 @@ namespace
 //! The cosine at which Angle switches from acos to asin (OCCT's literal, about cos(pi/4)).
 const double kSwitchCos = 0.70710678118655;
 
-std::string hex(const double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
-  return aBuffer;
-}
+using tkml_test::hex;
 
 //! Exact bit equality of the three coordinates (-0 differs from +0), with hex in the message.
 void expectBits(const gp_Dir& theD, const double theX, const double theY, const double theZ)
@@ -36,14 +31,14 @@ void expectBits(const gp_Dir& theD, const double theX, const double theY, const 
   for (int i = 0; i < 3; ++i)
   {
     const double aGot = theD.Coord(i + 1);
-    EXPECT_TRUE(std::memcmp(&aGot, &anExpected[i], sizeof(double)) == 0)
+    EXPECT_TRUE(tkml_test::bits(aGot) == tkml_test::bits(anExpected[i]))
         << "coordinate " << (i + 1) << ": expected " << hex(anExpected[i]) << ", got " << hex(aGot);
   }
 }
 
 void expectSame(const double theExpected, const double theGot)
 {
-  EXPECT_TRUE(std::memcmp(&theExpected, &theGot, sizeof(double)) == 0)
+  EXPECT_TRUE(tkml_test::bits(theExpected) == tkml_test::bits(theGot))
       << "expected " << hex(theExpected) << ", got " << hex(theGot);
 }
 

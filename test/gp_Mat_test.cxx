@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <climits>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -23,12 +23,7 @@ const double kInf = std::numeric_limits<double>::infinity();
 //! 0 or +-1 carry a few rounding errors of 1.
 const double kRotationRoundOff = 8.0 * DBL_EPSILON;
 
-std::string hex(const double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
-  return aBuffer;
-}
+using tkml_test::hex;
 
 //! Bit-exact equality of all nine entries (row by row), with hex in the message.
 void expectBits(const gp_Mat& theM, const double (&theExpected)[9])
@@ -36,7 +31,7 @@ void expectBits(const gp_Mat& theM, const double (&theExpected)[9])
   for (int i = 0; i < 9; ++i)
   {
     const double aGot = theM.Value(i / 3 + 1, i % 3 + 1);
-    EXPECT_TRUE(std::memcmp(&aGot, &theExpected[i], sizeof(double)) == 0)
+    EXPECT_TRUE(tkml_test::bits(aGot) == tkml_test::bits(theExpected[i]))
         << "entry (" << (i / 3 + 1) << ", " << (i % 3 + 1) << "): expected " << hex(theExpected[i]) << ", got "
         << hex(aGot);
   }

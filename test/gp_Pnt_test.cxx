@@ -8,22 +8,17 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
 
 namespace
 {
-std::string hex(const double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
-  return aBuffer;
-}
+using tkml_test::hex;
 
 //! Exact bit equality of the three coordinates (-0 differs from +0), with hex in the message.
 void expectBits(const gp_Pnt& theP, const double theX, const double theY, const double theZ)
@@ -32,7 +27,7 @@ void expectBits(const gp_Pnt& theP, const double theX, const double theY, const 
   for (int i = 0; i < 3; ++i)
   {
     const double aGot = theP.Coord(i + 1);
-    EXPECT_TRUE(std::memcmp(&aGot, &anExpected[i], sizeof(double)) == 0)
+    EXPECT_TRUE(tkml_test::bits(aGot) == tkml_test::bits(anExpected[i]))
         << "coordinate " << (i + 1) << ": expected " << hex(anExpected[i]) << ", got " << hex(aGot);
   }
 }

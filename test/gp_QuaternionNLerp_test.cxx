@@ -4,9 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 
 namespace
 {
@@ -14,22 +15,7 @@ namespace
 // Each result component is one product and one sum of unit-sized values after a normalization.
 const double kNlerpTol = 4.0 * DBL_EPSILON;
 
-::testing::AssertionResult nearQ(const gp_Quaternion& theE, const gp_Quaternion& theA, const double theTol)
-{
-  const double aE[4] = {theE.X(), theE.Y(), theE.Z(), theE.W()};
-  const double aA[4] = {theA.X(), theA.Y(), theA.Z(), theA.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (!(std::fabs(aE[aC] - aA[aC]) <= theTol))
-    {
-      char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a (tolerance %a)", "xyzw"[aC], aE[aC], aA[aC],
-                    theTol);
-      return ::testing::AssertionFailure() << aMsg;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using tkml_test::nearQuat;
 
 } // namespace
 
@@ -38,23 +24,24 @@ TEST(gp_QuaternionNLerpTest, LinearBlendIsNotNormalized)
   const gp_Quaternion aStart;
   const gp_Quaternion anEnd(1, 0, 0, 0);
   const gp_Quaternion aMid = gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.5);
-  EXPECT_TRUE(nearQ(gp_Quaternion(0.5, 0, 0, 0.5), aMid, 0.0));
+  EXPECT_TRUE(nearQuat(gp_Quaternion(0.5, 0, 0, 0.5), aMid, 0.0));
   // Between ends a quarter of a 4D circle apart the norm dips to sqrt(2)/2, its lowest value.
   EXPECT_TRUE(std::fabs(aMid.Norm() - std::sqrt(0.5)) <= kNlerpTol);
-  EXPECT_TRUE(nearQ(aStart, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.0), 0.0));
-  EXPECT_TRUE(nearQ(anEnd, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 1.0), 0.0));
+  EXPECT_TRUE(nearQuat(aStart, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.0), 0.0));
+  EXPECT_TRUE(nearQuat(anEnd, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 1.0), 0.0));
 }
 
 TEST(gp_QuaternionNLerpTest, EndsAreNormalizedAndTheShorterSideIsTaken)
 {
   const gp_Quaternion aStart(0, 0, 0, 4);
   const gp_Quaternion anEnd(0, -3, 0, 0); // normalized to -j, dot with start 0: kept
-  EXPECT_TRUE(nearQ(gp_Quaternion(0, -0.25, 0, 0.75), gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.25), kNlerpTol));
+  EXPECT_TRUE(
+      nearQuat(gp_Quaternion(0, -0.25, 0, 0.75), gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.25), kNlerpTol));
 
   // A negative dot flips the end to (-0.6, 0, 0, 0.8): the same rotation, on the near side.
   const gp_Quaternion aFar(0.6, 0, 0, -0.8);
   const gp_Quaternion aMid = gp_QuaternionNLerp::Interpolate(gp_Quaternion(), aFar, 0.5);
-  EXPECT_TRUE(nearQ(gp_Quaternion(-0.3, 0, 0, 0.9), aMid, kNlerpTol));
+  EXPECT_TRUE(nearQuat(gp_Quaternion(-0.3, 0, 0, 0.9), aMid, kNlerpTol));
 }
 
 TEST(gp_QuaternionNLerpTest, ToolFormsAgree)
@@ -69,9 +56,9 @@ TEST(gp_QuaternionNLerpTest, ToolFormsAgree)
   aTool.Interpolate(0.3, aR1);
   aLater.Interpolate(0.3, aR2);
   aUnit.Interpolate(0.3, aR3);
-  EXPECT_TRUE(nearQ(gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.3), aR1, 0.0));
-  EXPECT_TRUE(nearQ(aR1, aR2, 0.0));
-  EXPECT_TRUE(nearQ(aR1, aR3, 0.0));
+  EXPECT_TRUE(nearQuat(gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.3), aR1, 0.0));
+  EXPECT_TRUE(nearQuat(aR1, aR2, 0.0));
+  EXPECT_TRUE(nearQuat(aR1, aR3, 0.0));
 }
 
 TEST(gp_QuaternionNLerpTest, DefaultToolHoldsTwoIdentities)
@@ -80,5 +67,5 @@ TEST(gp_QuaternionNLerpTest, DefaultToolHoldsTwoIdentities)
   const gp_QuaternionNLerp aTool;
   gp_Quaternion aResult;
   aTool.Interpolate(0.25, aResult);
-  EXPECT_TRUE(nearQ(gp_Quaternion(0, 0, 0, 1.25), aResult, 0.0));
+  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, 0, 1.25), aResult, 0.0));
 }

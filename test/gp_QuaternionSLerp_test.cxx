@@ -4,9 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 
 namespace
 {
@@ -17,22 +18,7 @@ const double kSlerpTol = 8.0 * DBL_EPSILON;
 // The tool caps the cosine of the arc at this value (so sin(omega) never vanishes).
 const double kCapCos = 0.9999;
 
-::testing::AssertionResult nearQ(const gp_Quaternion& theE, const gp_Quaternion& theA, const double theTol)
-{
-  const double aE[4] = {theE.X(), theE.Y(), theE.Z(), theE.W()};
-  const double aA[4] = {theA.X(), theA.Y(), theA.Z(), theA.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (!(std::fabs(aE[aC] - aA[aC]) <= theTol))
-    {
-      char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a (tolerance %a)", "xyzw"[aC], aE[aC], aA[aC],
-                    theTol);
-      return ::testing::AssertionFailure() << aMsg;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using tkml_test::nearQuat;
 
 gp_Quaternion aboutZ(const double theAngle) { return gp_Quaternion(gp_Vec(0, 0, 1), theAngle); }
 
@@ -42,10 +28,10 @@ TEST(gp_QuaternionSLerpTest, EndsAndMidpointOfAQuarterTurn)
 {
   const gp_Quaternion aStart;
   const gp_Quaternion anEnd = aboutZ(M_PI_2);
-  EXPECT_TRUE(nearQ(aStart, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.0), kSlerpTol));
-  EXPECT_TRUE(nearQ(anEnd, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 1.0), kSlerpTol));
-  EXPECT_TRUE(nearQ(aboutZ(M_PI_4), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), kSlerpTol));
-  EXPECT_TRUE(nearQ(aboutZ(M_PI_2 * 0.25), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.25), kSlerpTol));
+  EXPECT_TRUE(nearQuat(aStart, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.0), kSlerpTol));
+  EXPECT_TRUE(nearQuat(anEnd, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 1.0), kSlerpTol));
+  EXPECT_TRUE(nearQuat(aboutZ(M_PI_4), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), kSlerpTol));
+  EXPECT_TRUE(nearQuat(aboutZ(M_PI_2 * 0.25), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.25), kSlerpTol));
 }
 
 TEST(gp_QuaternionSLerpTest, ToolMatchesStaticFormAndNormalizesEnds)
@@ -55,19 +41,19 @@ TEST(gp_QuaternionSLerpTest, ToolMatchesStaticFormAndNormalizesEnds)
   const gp_QuaternionSLerp aTool(aStart, anEnd);
   gp_Quaternion aResult;
   aTool.Interpolate(0.5, aResult);
-  EXPECT_TRUE(nearQ(gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), aResult, 0.0));
-  EXPECT_TRUE(nearQ(aboutZ(0.6), aResult, kSlerpTol));
+  EXPECT_TRUE(nearQuat(gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), aResult, 0.0));
+  EXPECT_TRUE(nearQuat(aboutZ(0.6), aResult, kSlerpTol));
 
   gp_QuaternionSLerp aLater;
   aLater.Init(aStart, anEnd);
   gp_Quaternion aLaterResult;
   aLater.Interpolate(0.5, aLaterResult);
-  EXPECT_TRUE(nearQ(aResult, aLaterResult, 0.0));
+  EXPECT_TRUE(nearQuat(aResult, aLaterResult, 0.0));
 
   gp_QuaternionSLerp aUnit;
   aUnit.InitFromUnit(aStart.Normalized(), anEnd.Normalized());
   aUnit.Interpolate(0.5, aLaterResult);
-  EXPECT_TRUE(nearQ(aResult, aLaterResult, 0.0));
+  EXPECT_TRUE(nearQuat(aResult, aLaterResult, 0.0));
 }
 
 TEST(gp_QuaternionSLerpTest, TakesTheShorterArc)
@@ -75,7 +61,7 @@ TEST(gp_QuaternionSLerpTest, TakesTheShorterArc)
   // -end is the same rotation; the shorter way from the identity to a 0.8 turn is the direct one.
   const gp_Quaternion anEnd = aboutZ(0.8).Negated();
   const gp_Quaternion aMid = gp_QuaternionSLerp::Interpolate(gp_Quaternion(), anEnd, 0.5);
-  EXPECT_TRUE(nearQ(aboutZ(0.4), aMid, kSlerpTol));
+  EXPECT_TRUE(nearQuat(aboutZ(0.4), aMid, kSlerpTol));
 }
 
 TEST(gp_QuaternionSLerpTest, CloseEndsUseTheCappedCosine)
@@ -85,7 +71,7 @@ TEST(gp_QuaternionSLerpTest, CloseEndsUseTheCappedCosine)
   const double anOmega = std::acos(kCapCos);
   const double anExpectedW = 1.0 / std::cos(0.5 * anOmega);
   const gp_Quaternion aMid = gp_QuaternionSLerp::Interpolate(gp_Quaternion(), gp_Quaternion(), 0.5);
-  EXPECT_TRUE(nearQ(gp_Quaternion(0, 0, 0, anExpectedW), aMid, kSlerpTol));
+  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, 0, anExpectedW), aMid, kSlerpTol));
   EXPECT_GT(aMid.W(), 1.0);
 }
 

@@ -33,26 +33,7 @@ const double kEulerTol = 16.0 * DBL_EPSILON;
                                        << tkml_test::hex(theTol) << ")";
 }
 
-::testing::AssertionResult nearQuat(const gp_Quaternion& theExpected, const gp_Quaternion& theActual,
-                                    const double theTol)
-{
-  const double aDiff[4] = {theActual.X() - theExpected.X(), theActual.Y() - theExpected.Y(),
-                           theActual.Z() - theExpected.Z(), theActual.W() - theExpected.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (!(std::fabs(aDiff[aC]) <= theTol))
-    {
-      return ::testing::AssertionFailure()
-             << "component "
-             << "xyzw"[aC] << ": expected (" << tkml_test::hex(theExpected.X()) << ", "
-             << tkml_test::hex(theExpected.Y()) << ", " << tkml_test::hex(theExpected.Z()) << ", "
-             << tkml_test::hex(theExpected.W()) << "), got (" << tkml_test::hex(theActual.X()) << ", "
-             << tkml_test::hex(theActual.Y()) << ", " << tkml_test::hex(theActual.Z()) << ", "
-             << tkml_test::hex(theActual.W()) << ")";
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using tkml_test::nearQuat;
 
 //! The same rotation: equal up to the overall sign (q and -q rotate alike).
 ::testing::AssertionResult sameRotation(const gp_Quaternion& theExpected, const gp_Quaternion& theActual,

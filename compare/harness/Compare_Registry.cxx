@@ -3,6 +3,8 @@
 #include "harness/Compare_Input.hxx"
 #include "harness/Compare_Types.hxx"
 
+#include "TKMathLite_Bits.hxx"
+
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
@@ -28,13 +30,6 @@ std::uint64_t hashName(const std::string& theText)
     aHash *= 0x100000001b3ULL;
   }
   return aHash;
-}
-
-std::uint64_t bitsOf(double theValue)
-{
-  std::uint64_t aBits = 0;
-  std::memcpy(&aBits, &theValue, sizeof(aBits));
-  return aBits;
 }
 
 //! NaN text prints as "nan", "-nan" or (with showpos) "+nan" depending on a sign no algorithm fixes:
@@ -121,33 +116,9 @@ std::vector<Pair> pairedCases(std::vector<std::string>& theProblems)
   return aPairs;
 }
 
-std::uint64_t ulpDistance(double theA, double theB)
-{
-  const bool aNanA = std::isnan(theA);
-  const bool aNanB = std::isnan(theB);
-  if (aNanA || aNanB)
-  {
-    return (aNanA && aNanB) ? 0 : UINT64_MAX;
-  }
-  // Map the bits onto a line where neighbouring doubles are neighbouring integers (-0 next to +0).
-  const auto anOrdered = [](double theValue) -> std::int64_t
-  {
-    const std::uint64_t aBits = bitsOf(theValue);
-    return (aBits >> 63) != 0 ? -static_cast<std::int64_t>(aBits & 0x7fffffffffffffffULL) - 1
-                              : static_cast<std::int64_t>(aBits);
-  };
-  const std::int64_t aA = anOrdered(theA);
-  const std::int64_t aB = anOrdered(theB);
-  return aA > aB ? static_cast<std::uint64_t>(aA) - static_cast<std::uint64_t>(aB)
-                 : static_cast<std::uint64_t>(aB) - static_cast<std::uint64_t>(aA);
-}
+std::uint64_t ulpDistance(double theA, double theB) { return TKMathLite_Bits::UlpDistance(theA, theB); }
 
-std::string hexDouble(double theValue)
-{
-  char aBuffer[64];
-  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
-  return aBuffer;
-}
+std::string hexDouble(double theValue) { return TKMathLite_Bits::HexText(theValue); }
 
 CallDiff compareOutputs(const Out& theOcct, const Out& theClone)
 {
@@ -176,8 +147,7 @@ CallDiff compareOutputs(const Out& theOcct, const Out& theClone)
     {
       const double anExpected = theOcct.values[i];
       const double aGot = theClone.values[i];
-      const bool aSame = (std::isnan(anExpected) && std::isnan(aGot)) || bitsOf(anExpected) == bitsOf(aGot);
-      if (aSame)
+      if (TKMathLite_Bits::SameBitsOrBothNaN(anExpected, aGot))
       {
         continue;
       }

@@ -23,7 +23,7 @@ tkmathlite_two_sided(tkml_fuzz_cases SIDE_MACRO CMP_SIDE SOURCES ${TKML_FUZZ_CAS
 
 add_executable(tkml_fuzz Fuzz_Target.cxx ${PROJECT_SOURCE_DIR}/compare/harness/Compare_Registry.cxx
   $<TARGET_OBJECTS:tkml_fuzz_cases_occt> $<TARGET_OBJECTS:tkml_fuzz_cases_clone>)
-target_include_directories(tkml_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/compare)
+target_include_directories(tkml_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/compare ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(tkml_fuzz PRIVATE ${TKML_FUZZ_FLAGS})
 target_link_options(tkml_fuzz PRIVATE -fsanitize=fuzzer ${TKML_FUZZ_SANITIZE})
 target_link_libraries(tkml_fuzz PRIVATE TKMath TKernel tkml_fuzz_clone_lib)
