@@ -54,7 +54,8 @@ public:
 
   int caseIndex() const { return myCase; }
 
-  //! The family of this case: 5 in 10 ordinary, then one each of wide, special, mixed, ties.
+  //! The family of this case: 6 in 10 ordinary (indices 0-4 and 9 of every ten), one each of wide, special, mixed,
+  //! ties.
   Mode mode() const
   {
     switch (myCase % 10)
@@ -280,19 +281,20 @@ public:
     return pick(26);
   }
 
-  //! A gp_TrsfForm value: the 8 enumerators mostly, sometimes one outside them.
+  //! A gp_TrsfForm value: the 9 enumerators (gp_Identity 0 .. gp_Other 8, each as often) mostly, sometimes one
+  //! outside them.
   int form()
   {
     if (rawTurn())
     {
       return rawInt();
     }
-    static const int kOutside[] = {-1, 8, 9, 100};
+    static const int kOutside[] = {-1, 9, 10, 100};
     if (pick(8) == 0)
     {
       return kOutside[pick(static_cast<int>(sizeof(kOutside) / sizeof(kOutside[0])))];
     }
-    return pick(8);
+    return pick(kTrsfForms);
   }
 
   //! A unit vector (or, in special families, sometimes not): random, axis-aligned, nearly
@@ -423,6 +425,9 @@ public:
   }
 
 private:
+  //! Enumerators of gp_TrsfForm: gp_Identity, gp_Rotation, gp_Translation, gp_PntMirror, gp_Ax1Mirror,
+  //! gp_Ax2Mirror, gp_Scale, gp_CompoundTrsf, gp_Other (0..8).
+  static const int kTrsfForms = 9;
   //! Byte mode: attempts of randomUnit before it gives up on the bytes.
   static const int kByteModeTries = 4;
 
