@@ -310,4 +310,64 @@ CMP_CASE(gp_Ax3, "InitFromJson(Standard_SStream, Standard_Integer)", texts)
 
 CMP_CASE(gp_Ax3, "InitFromJson(Standard_SStream, Standard_Integer)", roundtrip) { roundTrip(in, out, frame(in)); }
 
+// Family `sequence`: a gp_Ax3 through up to cmp::kMaxSequenceSteps transformations, mirrors and direction setters
+// picked by the draws, the frame emitted after every step, so that a difference that only shows after a chain (a form
+// left stale, a scale carried wrongly, a drift a later step amplifies) is caught at the step that made it.
+CMP_CASE_N(gp_Ax3, "Transform(gp_Trsf)", sequence, 1500)
+{
+  gp_Ax3 aFrame = ax3(in);
+  const int aSteps = 1 + in.pick(cmp::kMaxSequenceSteps);
+  for (int aStep = 0; aStep < aSteps; ++aStep)
+  {
+    const int anOp = in.pick(12);
+    out.put(anOp);
+    switch (anOp)
+    {
+    case 0:
+      aFrame.Transform(trsf(in));
+      break;
+    case 1:
+    {
+      const gp_Ax1 anAxis = ax1(in);
+      aFrame.Rotate(anAxis, in.angle());
+      break;
+    }
+    case 2:
+      aFrame.Translate(vec(in));
+      break;
+    case 3:
+    {
+      const gp_Pnt aP = pnt(in);
+      aFrame.Scale(aP, in.real());
+      break;
+    }
+    case 4:
+      aFrame.Mirror(pnt(in));
+      break;
+    case 5:
+      aFrame.Mirror(ax1(in));
+      break;
+    case 6:
+      aFrame.Mirror(ax2(in));
+      break;
+    case 7:
+      aFrame.SetDirection(dir(in));
+      break;
+    case 8:
+      aFrame.SetXDirection(dir(in));
+      break;
+    case 9:
+      aFrame.SetYDirection(dir(in));
+      break;
+    case 10:
+      aFrame.XReverse();
+      break;
+    default:
+      aFrame.ZReverse();
+      break;
+    }
+    emit(out, aFrame);
+  }
+}
+
 CMP_SIDE_END

@@ -448,4 +448,55 @@ CMP_CASE(gp_Mat, "operator*(Standard_Real, gp_Mat)", random)
   emit(out, aS * mat(in));
 }
 
+// Family `sequence`: a gp_Mat through up to cmp::kMaxSequenceSteps products, inversions, powers and sums picked by the
+// draws, the matrix emitted after every step, so that a difference that only shows after a chain (a form left stale, a
+// scale carried wrongly, a drift a later step amplifies) is caught at the step that made it.
+CMP_CASE_N(gp_Mat, "Multiply(gp_Mat)", sequence, 1500)
+{
+  gp_Mat aM = mat(in);
+  const int aSteps = 1 + in.pick(cmp::kMaxSequenceSteps);
+  for (int aStep = 0; aStep < aSteps; ++aStep)
+  {
+    const int anOp = in.pick(10);
+    out.put(anOp);
+    switch (anOp)
+    {
+    case 0:
+      aM.Multiply(mat(in));
+      break;
+    case 1:
+      aM.PreMultiply(mat(in));
+      break;
+    case 2:
+      aM.Invert();
+      break;
+    case 3:
+      aM.Power(in.integer());
+      break;
+    case 4:
+      aM.Transpose();
+      break;
+    case 5:
+      aM.Add(mat(in));
+      break;
+    case 6:
+      aM.Subtract(mat(in));
+      break;
+    case 7:
+      aM.Multiply(in.real());
+      break;
+    case 8:
+      aM.Divide(in.real());
+      break;
+    default:
+    {
+      out.put(aM.Determinant());
+      out.put(aM.IsSingular());
+      break;
+    }
+    }
+    emit(out, aM);
+  }
+}
+
 CMP_SIDE_END

@@ -528,4 +528,87 @@ CMP_CASE(gp_Quaternion, "operator*(gp_Vec) const", random)
   emit(out, aQ * vec(in));
 }
 
+// Family `sequence`: a gp_Quaternion through up to cmp::kMaxSequenceSteps products, normalisations and conversions
+// (matrix, Euler angles, axis and angle) picked by the draws, the state emitted after every step, so that a difference
+// that only shows after a chain (a form left stale, a scale carried wrongly, a drift a later step amplifies) is caught
+// at the step that made it.
+CMP_CASE_N(gp_Quaternion, "Multiply(gp_Quaternion)", sequence, 1500)
+{
+  gp_Quaternion aQ = quat(in);
+  const int aSteps = 1 + in.pick(cmp::kMaxSequenceSteps);
+  for (int aStep = 0; aStep < aSteps; ++aStep)
+  {
+    const int anOp = in.pick(14);
+    out.put(anOp);
+    switch (anOp)
+    {
+    case 0:
+      aQ.Multiply(quat(in));
+      break;
+    case 1:
+      aQ = quat(in) * aQ;
+      break;
+    case 2:
+      aQ.Normalize();
+      break;
+    case 3:
+      aQ.StabilizeLength();
+      break;
+    case 4:
+      aQ.Invert();
+      break;
+    case 5:
+      aQ.Reverse();
+      break;
+    case 6:
+      aQ.Scale(in.real());
+      break;
+    case 7:
+      aQ.Add(quat(in));
+      break;
+    case 8:
+      aQ.Subtract(quat(in));
+      break;
+    case 9:
+    {
+      const gp_Mat aM = aQ.GetMatrix();
+      emit(out, aM);
+      aQ.SetMatrix(aM);
+      break;
+    }
+    case 10:
+    {
+      const gp_EulerSequence anOrder = seq(in);
+      double anA = 0.0, aB = 0.0, aC = 0.0;
+      aQ.GetEulerAngles(anOrder, anA, aB, aC);
+      out.put(anA);
+      out.put(aB);
+      out.put(aC);
+      aQ.SetEulerAngles(anOrder, anA, aB, aC);
+      break;
+    }
+    case 11:
+    {
+      gp_Vec anAxis;
+      double anAngle = 0.0;
+      aQ.GetVectorAndAngle(anAxis, anAngle);
+      emit(out, anAxis);
+      out.put(anAngle);
+      aQ.SetVectorAndAngle(anAxis, anAngle);
+      break;
+    }
+    case 12:
+      emit(out, aQ.Multiply(vec(in)));
+      break;
+    default:
+    {
+      out.put(aQ.GetRotationAngle());
+      out.put(aQ.Dot(quat(in)));
+      break;
+    }
+    }
+    emit(out, aQ);
+  }
+}
+
 CMP_SIDE_END

@@ -720,4 +720,71 @@ CMP_CASE_N(gp_Trsf, "InitFromJson(Standard_SStream, Standard_Integer)", streams,
   emit(out, aT);
 }
 
+// Family `sequence`: a gp_Trsf through up to cmp::kMaxSequenceSteps products, inversions, powers and setters picked by
+// the draws, the state emitted after every step, so that a difference that only shows after a chain (a form left stale,
+// a scale carried wrongly, a drift a later step amplifies) is caught at the step that made it.
+CMP_CASE_N(gp_Trsf, "Multiply(gp_Trsf)", sequence, 1500)
+{
+  gp_Trsf aT = trsf(in);
+  const int aSteps = 1 + in.pick(cmp::kMaxSequenceSteps);
+  for (int aStep = 0; aStep < aSteps; ++aStep)
+  {
+    const int anOp = in.pick(12);
+    out.put(anOp);
+    switch (anOp)
+    {
+    case 0:
+      aT.Multiply(trsf(in));
+      break;
+    case 1:
+      aT.PreMultiply(trsf(in));
+      break;
+    case 2:
+      aT.Invert();
+      break;
+    case 3:
+      aT.Power(in.integer());
+      break;
+    case 4:
+      aT.SetScaleFactor(in.real());
+      break;
+    case 5:
+      aT.SetTranslationPart(vec(in));
+      break;
+    case 6:
+      aT = aT * trsf(in);
+      break;
+    case 7:
+      aT = aT.Inverted();
+      break;
+    case 8:
+    {
+      gp_XYZ aP = xyz(in);
+      aT.Transforms(aP);
+      emit(out, aP);
+      break;
+    }
+    case 9:
+    {
+      const gp_Quaternion aQ = aT.GetRotation();
+      emit(out, aQ);
+      aT.SetRotationPart(aQ);
+      break;
+    }
+    case 10:
+      aT.SetRotationPart(quat(in));
+      break;
+    default:
+    {
+      const int aRow = validIndexWhenUnchecked(in.index());
+      const int aCol = validIndexWhenUnchecked(in.index(), 4);
+      out.put(aT.Value(aRow, aCol));
+      break;
+    }
+    }
+    emit(out, aT);
+    out.put(aT.IsNegative());
+  }
+}
+
 CMP_SIDE_END

@@ -13,6 +13,9 @@ class In;
 //! Cases each comparison runs unless it asks for another count.
 const int kDefaultCases = 2000;
 
+//! Steps of one operation-sequence case (family `sequence`) at most; a draw picks 1..kMaxSequenceSteps.
+const int kMaxSequenceSteps = 12;
+
 //! What one call produced on one side: the doubles it emitted, its text, and how it ended.
 struct Out
 {
