@@ -109,9 +109,14 @@ if(TKMATHLITE_BUILD_TESTS AND BUILD_TESTING)
 endif()
 
 # The comparison suite needs the real OCCT, GoogleTest and Python; AUTO builds it when all three are there.
+# The reference is whichever OCCT OpenCASCADE_DIR points to (Debian's by default). Its package adds OCCT's own
+# compile definitions to the directory that finds it (for an OCCT built without exceptions, No_Exception in its
+# build type): they are put back as they were, so that the library and the suite are built as they always are.
 set(TKMATHLITE_BUILD_COMPARE OFF)
 if(NOT TKMATHLITE_COMPARE STREQUAL "OFF")
+  get_directory_property(aDefinitionsBeforeOcct COMPILE_DEFINITIONS)
   find_package(OpenCASCADE CONFIG QUIET)
+  set_directory_properties(PROPERTIES COMPILE_DEFINITIONS "${aDefinitionsBeforeOcct}")
   find_package(GTest QUIET)
   find_package(Python3 QUIET COMPONENTS Interpreter)
   if(OpenCASCADE_FOUND AND GTest_FOUND AND Python3_Interpreter_FOUND)
@@ -126,7 +131,11 @@ if(NOT TKMATHLITE_COMPARE STREQUAL "OFF")
   endif()
 endif()
 if(TKMATHLITE_BUILD_COMPARE)
-  message(STATUS "TKMath-lite: comparison suite against OpenCASCADE ${OpenCASCADE_VERSION}")
+  message(STATUS "TKMath-lite: comparison suite against OpenCASCADE ${OpenCASCADE_VERSION} (${OpenCASCADE_DIR})")
+  # OCC_VERSION_HEX of that OCCT, for the cases of both sides (CMP_OCCT_VERSION_HEX).
+  math(EXPR TKMATHLITE_OCCT_VERSION_HEX
+       "(${OpenCASCADE_MAJOR_VERSION} << 16) | (${OpenCASCADE_MINOR_VERSION} << 8) | ${OpenCASCADE_MAINTENANCE_VERSION}"
+       OUTPUT_FORMAT HEXADECIMAL)
   add_subdirectory(compare)
   if(TKMATHLITE_BUILD_FUZZ)
     add_subdirectory(fuzz/compare)

@@ -12,6 +12,10 @@
 
 #include <cmath>
 
+#if defined(TKMATHLITE_COMPARE_ALTERED_MEMBER)
+#include "TKMathLite_Bits.hxx"
+#endif
+
 TKMATHLITE_NS_BEGIN
 
 namespace
@@ -59,7 +63,14 @@ Standard_Real gp_Dir::AngleWithRef(const gp_Dir& theOther, const gp_Dir& theVRef
   // The sign says on which side of the reference the rotation from this to theOther goes.
   if (aCross.Dot(theVRef.myXYZ) >= 0.0)
   {
+#if defined(TKMATHLITE_COMPARE_ALTERED_MEMBER)
+    // Only in the comparison report's self-test (compare/CMakeLists.txt, tkml_compare_report_altered), never in
+    // the library: the last bit of this result flipped on purpose, so that CI sees the report find, name and
+    // reproduce a difference.
+    return TKMathLite_Bits::RealOfBits(TKMathLite_Bits::BitsOf(anAngle) ^ 1U);
+#else
     return anAngle;
+#endif
   }
   return -anAngle;
 }

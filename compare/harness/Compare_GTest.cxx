@@ -121,12 +121,78 @@ TEST(Harness, SignOfZeroIsADifference)
   EXPECT_TRUE(cmp::compareOutputs(aC, aD).outcomeDiffers);
 }
 
+TEST(Harness, DrawLogKeepsEveryTopLevelDrawAndChangesNone)
+{
+  cmp::In aPlain(cmp::kDefaultSuiteSeed, 7);
+  cmp::In aRecorded(cmp::kDefaultSuiteSeed, 7);
+  std::vector<cmp::Draw> aLog;
+  aRecorded.recordDraws(&aLog);
+  double aX = 0.0, aY = 0.0, aZ = 0.0, aRx = 0.0, aRy = 0.0, aRz = 0.0;
+  EXPECT_EQ(cmp::hexDouble(aPlain.real()), cmp::hexDouble(aRecorded.real()));
+  EXPECT_EQ(aPlain.pick(6), aRecorded.pick(6));
+  aPlain.unit(aX, aY, aZ);
+  aRecorded.unit(aRx, aRy, aRz);
+  EXPECT_EQ(cmp::hexDouble(aX) + cmp::hexDouble(aY) + cmp::hexDouble(aZ),
+            cmp::hexDouble(aRx) + cmp::hexDouble(aRy) + cmp::hexDouble(aRz));
+  EXPECT_EQ(aPlain.flag(), aRecorded.flag());
+  EXPECT_EQ(aPlain.index(), aRecorded.index());
+  // real() draws a pick and an ordinary() inside: one entry, not three
+  ASSERT_EQ(aLog.size(), 5u);
+  EXPECT_EQ(cmp::describeDraw(aLog[0]).rfind("real 0x", 0), 0u) << cmp::describeDraw(aLog[0]);
+  EXPECT_EQ(cmp::describeDraw(aLog[1]).rfind("pick(6) ", 0), 0u) << cmp::describeDraw(aLog[1]);
+  EXPECT_EQ(cmp::describeDraw(aLog[2]),
+            "unit (" + cmp::hexDouble(aRx) + ", " + cmp::hexDouble(aRy) + ", " + cmp::hexDouble(aRz) + ")");
+  EXPECT_EQ(cmp::describeDraw(aLog[3]).rfind("flag ", 0), 0u);
+  EXPECT_EQ(cmp::describeDraw(aLog[4]).rfind("index ", 0), 0u);
+}
+
+TEST(Harness, ReplayGivesTheCallTheRunMade)
+{
+  const cmp::Pair& aPair = allPairs().front();
+  const cmp::CallReplay aReplay = cmp::replayCall(aPair, 3);
+  EXPECT_TRUE(aReplay.diff.identical) << aReplay.diff.detail;
+  EXPECT_EQ(aReplay.call, 3);
+  ASSERT_EQ(aReplay.drawsOcct.size(), aReplay.drawsClone.size());
+  for (std::size_t i = 0; i < aReplay.drawsOcct.size(); ++i)
+  {
+    EXPECT_EQ(cmp::describeDraw(aReplay.drawsOcct[i]), cmp::describeDraw(aReplay.drawsClone[i]));
+  }
+}
+
+TEST(Coverage, LeftOutMembersAreListedApartNotUncovered)
+{
+  cmp::Scenario aCase;
+  aCase.cls = "gp_Foo";
+  aCase.member = "Bar() const";
+  cmp::Pair aPair;
+  aPair.occt = &aCase;
+  aPair.clone = &aCase;
+  cmp::LeftOut aNote;
+  aNote.cls = "gp_Foo";
+  aNote.member = "Baz()";
+  aNote.reason = "not in this OCCT";
+  cmp::LeftOut aStray = aNote;
+  aStray.member = "NoSuchMember()";
+  const cmp::Coverage aCoverage =
+      cmp::checkCoverage({aPair}, {"gp_Foo::Bar() const", "gp_Foo::Baz()", "gp_Foo::Qux()"}, {aNote, aStray});
+  ASSERT_EQ(aCoverage.leftOut.size(), 1u);
+  EXPECT_EQ(aCoverage.leftOut[0].member, "Baz()");
+  EXPECT_EQ(aCoverage.uncovered, std::vector<std::string>{"gp_Foo::Qux()"});
+  EXPECT_EQ(aCoverage.unknown, std::vector<std::string>{"gp_Foo::NoSuchMember()"});
+}
+
 TEST(Coverage, EveryPublicMemberHasAComparison)
 {
   std::string anError;
   const std::vector<std::string> aRequired = cmp::requiredMembers(TKML_MEMBERS_FILE, anError);
   ASSERT_TRUE(anError.empty()) << anError;
-  const cmp::Coverage aCoverage = cmp::checkCoverage(allPairs(), aRequired);
+  // members left out for this OCCT (CMP_LEFT_OUT, with a reason) are no failure; the report lists them
+  std::vector<std::string> aProblems;
+  const cmp::Coverage aCoverage = cmp::checkCoverage(allPairs(), aRequired, cmp::leftOutMembers(aProblems));
+  for (const std::string& aProblem : aProblems)
+  {
+    ADD_FAILURE() << aProblem;
+  }
   for (const std::string& aMember : aCoverage.uncovered)
   {
     ADD_FAILURE() << "no comparison for " << aMember;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 namespace cmp
 {
@@ -30,6 +31,25 @@ enum class Mode
   Ties      //!< small integers and halves, so that equal components and exact zeros are common
 };
 
+//! One input draw of a call, as a draw log keeps it (cmp::describeDraw writes it out).
+struct Draw
+{
+  enum class Kind
+  {
+    Real,    //!< values[0]
+    Triple,  //!< values[0..2] (unit vectors, axes)
+    Integer, //!< integer (pick, index, integer, seq, form)
+    Flag,    //!< integer 0 or 1
+    Bits     //!< bits (next)
+  };
+  const char* name = ""; //!< the draw: "real", "pick", "unit", ...
+  Kind kind = Kind::Real;
+  int count = 0; //!< pick's count (the draw is in [0, count)), else 0
+  double values[3] = {0.0, 0.0, 0.0};
+  long long integer = 0;
+  std::uint64_t bits = 0;
+};
+
 //! One case's source of numbers.
 class In
 {
@@ -37,8 +57,8 @@ public:
   In(std::uint64_t theSeed, int theCaseIndex)
       : myState(theSeed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(theCaseIndex + 1))), myCase(theCaseIndex)
   {
-    next();
-    next();
+    drawNext();
+    drawNext();
   }
 
   //! Byte mode: the draws come from theData[0, theSize) in order, then zeros. theData must outlive this.
@@ -73,8 +93,86 @@ public:
     }
   }
 
+  // The draws. Each public one below is one input of the call, noted in the draw log when one is attached
+  // (recordDraws): the report prints them to reproduce a call. The draw* functions behind them do the work and
+  // call each other, so a draw made inside another one (the pick inside real(), say) is not noted again.
+
+  //! Attaches a log that every later draw appends to, in order; null detaches. Only the report's
+  //! reproduction of a call attaches one.
+  void recordDraws(std::vector<Draw>* theLog) { myLog = theLog; }
+
   //! 64 random bits (splitmix64), or the next 8 bytes in the byte mode.
-  std::uint64_t next()
+  std::uint64_t next() { return noteBits("next", drawNext()); }
+  //! Uniform integer in [0, theCount).
+  int pick(int theCount) { return noteInt("pick", theCount, drawPick(theCount)); }
+  bool flag() { return noteFlag(drawFlag()); }
+  //! Uniform in [0, 1).
+  double unitInterval() { return noteReal("unitInterval", drawUnitInterval()); }
+  //! Uniform in [-10, 10].
+  double ordinary() { return noteReal("ordinary", drawOrdinary()); }
+  //! Magnitudes from 1e-300 to 1e300, either sign.
+  double wide() { return noteReal("wide", drawWide()); }
+  //! One of the special values: +-0, denormals, +-inf, NaN, DBL_MIN, DBL_MAX, 1 +- eps, pi/2, ...
+  double special() { return noteReal("special", drawSpecial()); }
+  //! Small integers and halves: exact zeros, equal components, exact parallels.
+  double tie() { return noteReal("tie", drawTie()); }
+  //! A double from this case's family (in the byte mode, a raw 8-byte double one time in four).
+  double real() { return noteReal("real", drawReal()); }
+  //! A double from any family (in the byte mode, a raw 8-byte double one time in four).
+  double any() { return noteReal("any", drawAny()); }
+  //! Angles: ordinary ones, multiples of pi/2 and a hair beside them, and specials.
+  double angle() { return noteReal("angle", drawAngle()); }
+  //! An index: 1, 2, 3 mostly; also 0, 4, -1, INT_MIN, INT_MAX, 5.
+  int index() { return noteInt("index", 0, drawIndex()); }
+  //! An exponent for Power: -6..6 mostly; also INT_MIN, INT_MAX and large ones.
+  int integer() { return noteInt("integer", 0, drawInteger()); }
+  //! A gp_EulerSequence value: the 26 enumerators mostly, sometimes one outside them.
+  int seq() { return noteInt("seq", 0, drawSeq()); }
+  //! A gp_TrsfForm value: the 9 enumerators (gp_Identity 0 .. gp_Other 8, each as often) mostly, sometimes one
+  //! outside them.
+  int form() { return noteInt("form", 0, drawForm()); }
+  //! A unit vector (or, in special families, sometimes not): random, axis-aligned, nearly axis-aligned, diagonal
+  //! ties, and raw draws.
+  void unit(double& theX, double& theY, double& theZ)
+  {
+    drawUnit(theX, theY, theZ);
+    noteTriple("unit", theX, theY, theZ);
+  }
+  //! A uniformly distributed unit vector.
+  void randomUnit(double& theX, double& theY, double& theZ)
+  {
+    drawRandomUnit(theX, theY, theZ);
+    noteTriple("randomUnit", theX, theY, theZ);
+  }
+  //! One of the six signed coordinate axes.
+  void axis(double& theX, double& theY, double& theZ)
+  {
+    drawAxis(theX, theY, theZ);
+    noteTriple("axis", theX, theY, theZ);
+  }
+
+  static void normalise(double& theX, double& theY, double& theZ)
+  {
+    const double aLen = std::sqrt(theX * theX + theY * theY + theZ * theZ);
+    theX /= aLen;
+    theY /= aLen;
+    theZ /= aLen;
+  }
+
+  //! Byte mode: the next theCount (1..8) bytes, little-endian; zeros past the end of the buffer.
+  std::uint64_t takeBytes(int theCount)
+  {
+    std::uint64_t aValue = 0;
+    for (int i = 0; i < theCount; ++i, ++myPos)
+    {
+      const std::uint64_t aByte = myPos < mySize ? myBytes[myPos] : 0;
+      aValue |= aByte << (8 * i);
+    }
+    return aValue;
+  }
+
+private:
+  std::uint64_t drawNext()
   {
     if (myBytes != nullptr)
     {
@@ -87,8 +185,7 @@ public:
     return aZ ^ (aZ >> 31);
   }
 
-  //! Uniform integer in [0, theCount).
-  int pick(int theCount)
+  int drawPick(int theCount)
   {
     if (myBytes != nullptr)
     {
@@ -96,22 +193,21 @@ public:
       const int aWidth = theCount <= 256 ? 1 : (theCount <= 65536 ? 2 : 8);
       return static_cast<int>(takeBytes(aWidth) % static_cast<std::uint64_t>(theCount));
     }
-    return static_cast<int>(next() % static_cast<std::uint64_t>(theCount));
+    return static_cast<int>(drawNext() % static_cast<std::uint64_t>(theCount));
   }
-  bool flag() { return ((myBytes != nullptr ? takeBytes(1) : next()) & 1) != 0; }
-  //! Uniform in [0, 1).
-  double unitInterval() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
+  bool drawFlag() { return ((myBytes != nullptr ? takeBytes(1) : drawNext()) & 1) != 0; }
+  double drawUnitInterval() { return static_cast<double>(drawNext() >> 11) * (1.0 / 9007199254740992.0); }
 
-  double ordinary() { return -10.0 + 20.0 * unitInterval(); }
+  double drawOrdinary() { return -10.0 + 20.0 * drawUnitInterval(); }
 
-  double wide()
+  double drawWide()
   {
-    const double anExp = -300.0 + 600.0 * unitInterval();
-    const double aValue = std::pow(10.0, anExp) * (1.0 + unitInterval());
-    return flag() ? -aValue : aValue;
+    const double anExp = -300.0 + 600.0 * drawUnitInterval();
+    const double aValue = std::pow(10.0, anExp) * (1.0 + drawUnitInterval());
+    return drawFlag() ? -aValue : aValue;
   }
 
-  double special()
+  double drawSpecial()
   {
     static const double kTable[] = {0.0,
                                     -0.0,
@@ -147,18 +243,16 @@ public:
                                     -M_PI_2,
                                     0.70710678118654757,
                                     0.70710678118655};
-    return kTable[pick(static_cast<int>(sizeof(kTable) / sizeof(kTable[0])))];
+    return kTable[drawPick(static_cast<int>(sizeof(kTable) / sizeof(kTable[0])))];
   }
 
-  //! Small integers and halves: exact zeros, equal components, exact parallels.
-  double tie()
+  double drawTie()
   {
     static const double kTable[] = {0.0, 1.0, -1.0, 2.0, -2.0, 0.5, -0.5, 3.0, -0.0, 1.0, 0.0, 1.0};
-    return kTable[pick(static_cast<int>(sizeof(kTable) / sizeof(kTable[0])))];
+    return kTable[drawPick(static_cast<int>(sizeof(kTable) / sizeof(kTable[0])))];
   }
 
-  //! A double from this case's family (in the byte mode, a raw 8-byte double one time in four).
-  double real()
+  double drawReal()
   {
     if (rawTurn())
     {
@@ -167,40 +261,38 @@ public:
     switch (mode())
     {
     case Mode::Wide:
-      return pick(4) == 0 ? ordinary() : wide();
+      return drawPick(4) == 0 ? drawOrdinary() : drawWide();
     case Mode::Special:
-      return pick(3) == 0 ? ordinary() : special();
+      return drawPick(3) == 0 ? drawOrdinary() : drawSpecial();
     case Mode::Mixed:
-      return any();
+      return drawAny();
     case Mode::Ties:
-      return tie();
+      return drawTie();
     default:
-      return ordinary();
+      return drawOrdinary();
     }
   }
 
-  //! A double from any family (in the byte mode, a raw 8-byte double one time in four).
-  double any()
+  double drawAny()
   {
     if (rawTurn())
     {
       return rawDouble();
     }
-    switch (pick(4))
+    switch (drawPick(4))
     {
     case 0:
-      return wide();
+      return drawWide();
     case 1:
-      return special();
+      return drawSpecial();
     case 2:
-      return tie();
+      return drawTie();
     default:
-      return ordinary();
+      return drawOrdinary();
     }
   }
 
-  //! Angles: ordinary ones, multiples of pi/2 and a hair beside them, and specials.
-  double angle()
+  double drawAngle()
   {
     if (rawTurn())
     {
@@ -209,19 +301,19 @@ public:
     const Mode aMode = mode();
     if (aMode == Mode::Special || aMode == Mode::Mixed)
     {
-      if (pick(2) == 0)
+      if (drawPick(2) == 0)
       {
-        return special();
+        return drawSpecial();
       }
     }
-    if (aMode == Mode::Wide && pick(2) == 0)
+    if (aMode == Mode::Wide && drawPick(2) == 0)
     {
-      return wide();
+      return drawWide();
     }
-    if (aMode == Mode::Ties || pick(4) == 0)
+    if (aMode == Mode::Ties || drawPick(4) == 0)
     {
-      const double aBase = M_PI_2 * static_cast<double>(pick(9) - 4);
-      switch (pick(4))
+      const double aBase = M_PI_2 * static_cast<double>(drawPick(9) - 4);
+      switch (drawPick(4))
       {
       case 0:
         return aBase;
@@ -230,80 +322,73 @@ public:
       case 2:
         return std::nextafter(aBase, -100.0);
       default:
-        return aBase + (flag() ? 1e-9 : -1e-9);
+        return aBase + (drawFlag() ? 1e-9 : -1e-9);
       }
     }
-    return -7.0 + 14.0 * unitInterval();
+    return -7.0 + 14.0 * drawUnitInterval();
   }
 
-  //! An index: 1, 2, 3 mostly; also 0, 4, -1, INT_MIN, INT_MAX, 5.
-  int index()
+  int drawIndex()
   {
     if (rawTurn())
     {
       return rawInt();
     }
     static const int kOdd[] = {0, 4, -1, INT_MIN, INT_MAX, 5, -3};
-    if (pick(4) == 0)
+    if (drawPick(4) == 0)
     {
-      return kOdd[pick(static_cast<int>(sizeof(kOdd) / sizeof(kOdd[0])))];
+      return kOdd[drawPick(static_cast<int>(sizeof(kOdd) / sizeof(kOdd[0])))];
     }
-    return 1 + pick(3);
+    return 1 + drawPick(3);
   }
 
-  //! An exponent for Power: -6..6 mostly; also INT_MIN, INT_MAX and large ones.
-  int integer()
+  int drawInteger()
   {
     if (rawTurn())
     {
       return rawInt();
     }
     static const int kOdd[] = {INT_MIN, INT_MAX, INT_MIN + 1, 1000, -1000, 31, -32};
-    if (pick(10) == 0)
+    if (drawPick(10) == 0)
     {
-      return kOdd[pick(static_cast<int>(sizeof(kOdd) / sizeof(kOdd[0])))];
+      return kOdd[drawPick(static_cast<int>(sizeof(kOdd) / sizeof(kOdd[0])))];
     }
-    return pick(13) - 6;
+    return drawPick(13) - 6;
   }
 
-  //! A gp_EulerSequence value: the 26 enumerators mostly, sometimes one outside them.
-  int seq()
+  int drawSeq()
   {
     if (rawTurn())
     {
       return rawInt();
     }
     static const int kOutside[] = {-1, 26, 27, 100, INT_MIN, INT_MAX};
-    if (pick(8) == 0)
+    if (drawPick(8) == 0)
     {
-      return kOutside[pick(static_cast<int>(sizeof(kOutside) / sizeof(kOutside[0])))];
+      return kOutside[drawPick(static_cast<int>(sizeof(kOutside) / sizeof(kOutside[0])))];
     }
-    return pick(26);
+    return drawPick(26);
   }
 
-  //! A gp_TrsfForm value: the 9 enumerators (gp_Identity 0 .. gp_Other 8, each as often) mostly, sometimes one
-  //! outside them.
-  int form()
+  int drawForm()
   {
     if (rawTurn())
     {
       return rawInt();
     }
     static const int kOutside[] = {-1, 9, 10, 100};
-    if (pick(8) == 0)
+    if (drawPick(8) == 0)
     {
-      return kOutside[pick(static_cast<int>(sizeof(kOutside) / sizeof(kOutside[0])))];
+      return kOutside[drawPick(static_cast<int>(sizeof(kOutside) / sizeof(kOutside[0])))];
     }
-    return pick(kTrsfForms);
+    return drawPick(kTrsfForms);
   }
 
-  //! A unit vector (or, in special families, sometimes not): random, axis-aligned, nearly
-  //! axis-aligned, diagonal ties, and raw draws.
-  void unit(double& theX, double& theY, double& theZ)
+  void drawUnit(double& theX, double& theY, double& theZ)
   {
     const Mode aMode = mode();
-    int aKind = pick(6);
-    if ((aMode == Mode::Special || aMode == Mode::Mixed || aMode == Mode::Wide) && pick(3) == 0)
+    int aKind = drawPick(6);
+    if ((aMode == Mode::Special || aMode == Mode::Mixed || aMode == Mode::Wide) && drawPick(3) == 0)
     {
       aKind = 6;
     }
@@ -312,28 +397,28 @@ public:
     case 0:
     case 1:
     {
-      randomUnit(theX, theY, theZ);
+      drawRandomUnit(theX, theY, theZ);
       return;
     }
     case 2:
     {
-      axis(theX, theY, theZ);
+      drawAxis(theX, theY, theZ);
       return;
     }
     case 3:
     {
-      axis(theX, theY, theZ);
-      const double aHair = (flag() ? 1.0 : -1.0) * (pick(2) == 0 ? 1e-9 : 1e-17);
+      drawAxis(theX, theY, theZ);
+      const double aHair = (drawFlag() ? 1.0 : -1.0) * (drawPick(2) == 0 ? 1e-9 : 1e-17);
       double* aParts[3] = {&theX, &theY, &theZ};
-      *aParts[pick(3)] += aHair;
+      *aParts[drawPick(3)] += aHair;
       normalise(theX, theY, theZ);
       return;
     }
     case 4:
     {
-      theX = tie();
-      theY = tie();
-      theZ = tie();
+      theX = drawTie();
+      theY = drawTie();
+      theZ = drawTie();
       if (theX == 0.0 && theY == 0.0 && theZ == 0.0)
       {
         theZ = 1.0;
@@ -343,8 +428,8 @@ public:
     }
     case 5:
     {
-      randomUnit(theX, theY, theZ);
-      const double aScale = pick(2) == 0 ? 1e-200 : 1e200;
+      drawRandomUnit(theX, theY, theZ);
+      const double aScale = drawPick(2) == 0 ? 1e-200 : 1e200;
       theX *= aScale;
       theY *= aScale;
       theZ *= aScale;
@@ -352,16 +437,15 @@ public:
     }
     default:
     {
-      theX = any();
-      theY = any();
-      theZ = any();
+      theX = drawAny();
+      theY = drawAny();
+      theZ = drawAny();
       return;
     }
     }
   }
 
-  //! A uniformly distributed unit vector.
-  void randomUnit(double& theX, double& theY, double& theZ)
+  void drawRandomUnit(double& theX, double& theY, double& theZ)
   {
     for (int aTry = 0;; ++aTry)
     {
@@ -373,9 +457,9 @@ public:
         theZ = 1.0;
         return;
       }
-      theX = 2.0 * unitInterval() - 1.0;
-      theY = 2.0 * unitInterval() - 1.0;
-      theZ = 2.0 * unitInterval() - 1.0;
+      theX = 2.0 * drawUnitInterval() - 1.0;
+      theY = 2.0 * drawUnitInterval() - 1.0;
+      theZ = 2.0 * drawUnitInterval() - 1.0;
       const double aSq = theX * theX + theY * theY + theZ * theZ;
       if (aSq > 1e-4 && aSq <= 1.0)
       {
@@ -385,12 +469,11 @@ public:
     }
   }
 
-  //! One of the six signed coordinate axes.
-  void axis(double& theX, double& theY, double& theZ)
+  void drawAxis(double& theX, double& theY, double& theZ)
   {
     theX = theY = theZ = 0.0;
-    const double aSign = flag() ? 1.0 : -1.0;
-    switch (pick(3))
+    const double aSign = drawFlag() ? 1.0 : -1.0;
+    switch (drawPick(3))
     {
     case 0:
       theX = aSign;
@@ -404,27 +487,67 @@ public:
     }
   }
 
-  static void normalise(double& theX, double& theY, double& theZ)
+  // Noting a draw: a test of the log pointer on the hot path, the rest out of line and cold, so that the draws
+  // stay as small as they were for the compiler's inlining.
+  double noteReal(const char* theName, double theValue)
   {
-    const double aLen = std::sqrt(theX * theX + theY * theY + theZ * theZ);
-    theX /= aLen;
-    theY /= aLen;
-    theZ /= aLen;
-  }
-
-  //! Byte mode: the next theCount (1..8) bytes, little-endian; zeros past the end of the buffer.
-  std::uint64_t takeBytes(int theCount)
-  {
-    std::uint64_t aValue = 0;
-    for (int i = 0; i < theCount; ++i, ++myPos)
+    if (myLog != nullptr)
     {
-      const std::uint64_t aByte = myPos < mySize ? myBytes[myPos] : 0;
-      aValue |= aByte << (8 * i);
+      appendDraw(theName, Draw::Kind::Real, 0, theValue, 0.0, 0.0, 0, 0);
     }
-    return aValue;
+    return theValue;
   }
 
-private:
+  void noteTriple(const char* theName, double theX, double theY, double theZ)
+  {
+    if (myLog != nullptr)
+    {
+      appendDraw(theName, Draw::Kind::Triple, 0, theX, theY, theZ, 0, 0);
+    }
+  }
+
+  int noteInt(const char* theName, int theCount, int theValue)
+  {
+    if (myLog != nullptr)
+    {
+      appendDraw(theName, Draw::Kind::Integer, theCount, 0.0, 0.0, 0.0, theValue, 0);
+    }
+    return theValue;
+  }
+
+  bool noteFlag(bool theValue)
+  {
+    if (myLog != nullptr)
+    {
+      appendDraw("flag", Draw::Kind::Flag, 0, 0.0, 0.0, 0.0, theValue ? 1 : 0, 0);
+    }
+    return theValue;
+  }
+
+  std::uint64_t noteBits(const char* theName, std::uint64_t theValue)
+  {
+    if (myLog != nullptr)
+    {
+      appendDraw(theName, Draw::Kind::Bits, 0, 0.0, 0.0, 0.0, 0, theValue);
+    }
+    return theValue;
+  }
+
+  __attribute__((noinline, cold)) void appendDraw(const char* theName, Draw::Kind theKind, int theCount, double theX,
+                                                  double theY, double theZ, long long theInteger, std::uint64_t theBits)
+  {
+    Draw aDraw;
+    aDraw.name = theName;
+    aDraw.kind = theKind;
+    aDraw.count = theCount;
+    aDraw.values[0] = theX;
+    aDraw.values[1] = theY;
+    aDraw.values[2] = theZ;
+    aDraw.integer = theInteger;
+    aDraw.bits = theBits;
+    myLog->push_back(aDraw);
+  }
+
   //! Enumerators of gp_TrsfForm: gp_Identity, gp_Rotation, gp_Translation, gp_PntMirror, gp_Ax1Mirror,
   //! gp_Ax2Mirror, gp_Scale, gp_CompoundTrsf, gp_Other (0..8).
   static const int kTrsfForms = 9;
@@ -455,6 +578,7 @@ private:
   const std::uint8_t* myBytes = nullptr; //!< the byte mode's buffer; null in the PRNG mode
   std::size_t mySize = 0;
   std::size_t myPos = 0;
+  std::vector<Draw>* myLog = nullptr; //!< the draw log, when the report reproduces a call
 };
 
 } // namespace cmp

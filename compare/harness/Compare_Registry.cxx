@@ -47,6 +47,8 @@ std::string withoutNanSigns(std::string theText)
   return theText;
 }
 
+} // namespace
+
 std::string describeValues(const std::vector<double>& theValues)
 {
   std::string aText = "[";
@@ -56,8 +58,6 @@ std::string describeValues(const std::vector<double>& theValues)
   }
   return aText + "]";
 }
-} // namespace
-
 std::vector<Scenario>& registry()
 {
   static std::vector<Scenario> aCases;
@@ -81,13 +81,62 @@ Registrar::Registrar(int theSide, const char* theClass, const char* theMember, c
   registry().push_back(aCase);
 }
 
+std::vector<LeftOut>& leftOutRegistry()
+{
+  static std::vector<LeftOut> aNotes;
+  return aNotes;
+}
+
+LeftOutRegistrar::LeftOutRegistrar(int theSide, const char* theClass, const char* theMember, const char* theReason,
+                                   const char* theFile, int theLine)
+{
+  LeftOut aNote;
+  aNote.side = theSide;
+  aNote.cls = theClass;
+  aNote.member = theMember;
+  aNote.reason = theReason;
+  aNote.file = theFile;
+  aNote.line = theLine;
+  leftOutRegistry().push_back(aNote);
+}
+
+std::vector<LeftOut> leftOutMembers(std::vector<std::string>& theProblems)
+{
+  std::map<std::string, int> aSides; // "Class::member" -> bit 1: OCCT side, bit 2: clone side
+  std::vector<LeftOut> aNotes;
+  for (const LeftOut& aNote : leftOutRegistry())
+  {
+    const std::string aKey = aNote.cls + "::" + aNote.member;
+    int& aSeen = aSides[aKey];
+    if (aSeen == 0)
+    {
+      aNotes.push_back(aNote);
+    }
+    aSeen |= aNote.side == 0 ? 1 : 2;
+  }
+  for (const auto& anEntry : aSides)
+  {
+    if (anEntry.second != 3)
+    {
+      theProblems.push_back("member left out on one side only: " + anEntry.first);
+    }
+  }
+  return aNotes;
+}
+
+Reference& reference()
+{
+  static Reference aReference;
+  return aReference;
+}
+
 std::vector<Pair> pairedCases(std::vector<std::string>& theProblems)
 {
   std::map<std::string, Pair> aByName;
   std::vector<std::string> anOrder;
   for (const Scenario& aCase : registry())
   {
-    const std::string aKey = aCase.cls + "::" + aCase.member + " [" + aCase.family + "]";
+    const std::string aKey = caseKey(aCase);
     Pair& aPair = aByName[aKey];
     const Scenario*& aSlot = aCase.side == 0 ? aPair.occt : aPair.clone;
     if (aSlot != nullptr)
@@ -174,14 +223,36 @@ CallDiff compareOutputs(const Out& theOcct, const Out& theClone)
   return aDiff;
 }
 
-CaseResult runPair(const Pair& thePair)
+std::string caseKey(const Scenario& theCase)
+{
+  return theCase.cls + "::" + theCase.member + " [" + theCase.family + "]";
+}
+
+std::uint64_t caseSeed(const Scenario& theCase)
+{
+  return suiteSeed() ^ hashName(theCase.cls + "::" + theCase.member + "|" + theCase.family);
+}
+
+long long callCount(const Pair& thePair, int theRounds)
+{
+  return static_cast<long long>(std::max(thePair.occt->cases, thePair.clone->cases)) * theRounds;
+}
+
+CaseResult runPair(const Pair& thePair) { return runPair(thePair, RunOptions()); }
+
+CaseResult runPair(const Pair& thePair, const RunOptions& theOptions)
 {
   const Scenario& aCase = *thePair.occt;
-  const std::uint64_t aSeed = suiteSeed() ^ hashName(aCase.cls + "::" + aCase.member + "|" + aCase.family);
-  const int aCount = std::max(aCase.cases, thePair.clone->cases);
+  const std::uint64_t aSeed = caseSeed(aCase);
+  const long long aCount = callCount(thePair, theOptions.rounds);
   CaseResult aResult;
-  for (int aCall = 0; aCall < aCount; ++aCall)
+  for (long long aCallIndex = 0; aCallIndex < aCount; ++aCallIndex)
   {
+    const int aCall = static_cast<int>(aCallIndex);
+    if (theOptions.progress && aCall % kProgressStride == 0 && aCall > 0)
+    {
+      theOptions.progress(aCall);
+    }
     In anInOcct(aSeed, aCall);
     In anInClone(aSeed, aCall);
     Out anOutOcct;
@@ -203,6 +274,10 @@ CaseResult runPair(const Pair& thePair)
     if (aDiff.ulp > aCase.maxUlp)
     {
       ++aResult.beyondTolerance;
+      if (aResult.mismatchCalls.size() < theOptions.keptMismatches)
+      {
+        aResult.mismatchCalls.push_back(aCall);
+      }
       if (aResult.firstFailures.size() < 3)
       {
         aResult.firstFailures.push_back("call " + std::to_string(aCall) + ": " + aDiff.detail +
@@ -211,18 +286,73 @@ CaseResult runPair(const Pair& thePair)
       }
     }
   }
+  if (theOptions.progress)
+  {
+    theOptions.progress(aResult.calls);
+  }
   return aResult;
 }
 
-std::uint64_t suiteSeed()
+CallReplay replayCall(const Pair& thePair, int theCall)
 {
-  static const std::uint64_t aSeed = []
+  const Scenario& aCase = *thePair.occt;
+  const std::uint64_t aSeed = caseSeed(aCase);
+  CallReplay aReplay;
+  aReplay.call = theCall;
+  In anInOcct(aSeed, theCall);
+  In anInClone(aSeed, theCall);
+  anInOcct.recordDraws(&aReplay.drawsOcct);
+  anInClone.recordDraws(&aReplay.drawsClone);
+  aCase.runner(aCase.body, anInOcct, aReplay.occt);
+  thePair.clone->runner(thePair.clone->body, anInClone, aReplay.clone);
+  aReplay.diff = compareOutputs(aReplay.occt, aReplay.clone);
+  aReplay.beyondTolerance = !aReplay.diff.identical && aReplay.diff.ulp > aCase.maxUlp;
+  return aReplay;
+}
+
+std::string describeDraw(const Draw& theDraw)
+{
+  std::string aText = theDraw.name;
+  switch (theDraw.kind)
+  {
+  case Draw::Kind::Real:
+    return aText + " " + hexDouble(theDraw.values[0]);
+  case Draw::Kind::Triple:
+    return aText + " (" + hexDouble(theDraw.values[0]) + ", " + hexDouble(theDraw.values[1]) + ", " +
+           hexDouble(theDraw.values[2]) + ")";
+  case Draw::Kind::Integer:
+    if (theDraw.count > 0)
+    {
+      aText += "(" + std::to_string(theDraw.count) + ")";
+    }
+    return aText + " " + std::to_string(theDraw.integer);
+  case Draw::Kind::Flag:
+    return aText + (theDraw.integer != 0 ? " true" : " false");
+  default:
+  {
+    char aBuffer[32];
+    std::snprintf(aBuffer, sizeof(aBuffer), " 0x%016" PRIx64, theDraw.bits);
+    return aText + aBuffer;
+  }
+  }
+}
+
+namespace
+{
+std::uint64_t& seedSlot()
+{
+  static std::uint64_t aSeed = []
   {
     const char* anOverride = std::getenv("TKML_COMPARE_SEED");
-    return anOverride != nullptr ? std::strtoull(anOverride, nullptr, 0) : 20261213ULL;
+    return anOverride != nullptr ? std::strtoull(anOverride, nullptr, 0) : kDefaultSuiteSeed;
   }();
   return aSeed;
 }
+} // namespace
+
+std::uint64_t suiteSeed() { return seedSlot(); }
+
+void setSuiteSeed(std::uint64_t theSeed) { seedSlot() = theSeed; }
 
 std::vector<std::string> requiredMembers(const std::string& theListFile, std::string& theError)
 {
@@ -248,7 +378,8 @@ std::vector<std::string> requiredMembers(const std::string& theListFile, std::st
   return aMembers;
 }
 
-Coverage checkCoverage(const std::vector<Pair>& thePairs, const std::vector<std::string>& theRequired)
+Coverage checkCoverage(const std::vector<Pair>& thePairs, const std::vector<std::string>& theRequired,
+                       const std::vector<LeftOut>& theLeftOut)
 {
   Coverage aCoverage;
   std::map<std::string, int> aCovered;
@@ -256,11 +387,25 @@ Coverage checkCoverage(const std::vector<Pair>& thePairs, const std::vector<std:
   {
     ++aCovered[aPair.occt->cls + "::" + aPair.occt->member];
   }
+  std::map<std::string, const LeftOut*> aNoted;
+  for (const LeftOut& aNote : theLeftOut)
+  {
+    aNoted[aNote.cls + "::" + aNote.member] = &aNote;
+  }
   std::map<std::string, int> aKnown;
   for (const std::string& aMember : theRequired)
   {
     aKnown[aMember] = 1;
-    if (aCovered.find(aMember) == aCovered.end())
+    if (aCovered.find(aMember) != aCovered.end())
+    {
+      continue;
+    }
+    const auto aNote = aNoted.find(aMember);
+    if (aNote != aNoted.end())
+    {
+      aCoverage.leftOut.push_back(*aNote->second);
+    }
+    else
     {
       aCoverage.uncovered.push_back(aMember);
     }
@@ -268,6 +413,13 @@ Coverage checkCoverage(const std::vector<Pair>& thePairs, const std::vector<std:
   for (const auto& anEntry : aCovered)
   {
     if (aKnown.find(anEntry.first) == aKnown.end())
+    {
+      aCoverage.unknown.push_back(anEntry.first);
+    }
+  }
+  for (const auto& anEntry : aNoted)
+  {
+    if (aKnown.find(anEntry.first) == aKnown.end() && aCovered.find(anEntry.first) == aCovered.end())
     {
       aCoverage.unknown.push_back(anEntry.first);
     }

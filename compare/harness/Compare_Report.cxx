@@ -1,25 +1,27 @@
 // TKMath-lite comparison suite: the report, the project's main job.
 //
-// Runs every paired case on OCCT and on the clone and prints, per class and member, the calls made,
-// how many were bit-identical, the largest ULP distance and the outcome mismatches; then the coverage
-// check. Exits non-zero when anything differs beyond a case's stated tolerance or a member is uncovered.
-//
-// With --bad-inputs [FILE], writes instead the bad-input table (docs/bad-inputs.md): per class, member,
-// case family and input mode, the outcomes seen on each side and how many results held NaN or infinity.
+// Runs the paired cases on the reference OCCT and on the clone, every call with the same inputs, and reports per
+// class and member the calls made, how many were bit-identical, the largest ULP distance and the outcome
+// mismatches, then the coverage check. Options select classes and members, scale the call counts, change the
+// seed, pick the output format (table, JSON, JUnit), re-run one recorded call (--repro) or write the bad-input
+// table. `tkml_compare_report --help` and compare/tkml_compare_report.1 describe them.
 
-#include "harness/Compare_Input.hxx"
-#include "harness/Compare_Types.hxx"
+#include "harness/Compare_ReportData.hxx"
 
 #include <algorithm>
+#include <chrono>
 #include <cinttypes>
-#include <cmath>
+#include <cerrno>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fnmatch.h>
 #include <fstream>
-#include <iostream>
 #include <map>
-#include <sstream>
+#include <set>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #ifndef TKML_USER_DEFINES_TEXT
@@ -28,392 +30,760 @@
 
 namespace
 {
-struct Row
+const char* const kUsage =
+    "usage: tkml_compare_report [options]\n"
+    "\n"
+    "Runs every comparison case on the reference OCCT and on TKMath-lite, in one process, with the same inputs,\n"
+    "and reports per member the calls made, the bit-identical ones, the largest ULP distance and the outcome\n"
+    "(exception class) mismatches, then whether every public member is compared.\n"
+    "\n"
+    "selection:\n"
+    "  --class NAME           only the cases of class NAME (repeatable; --list shows the names)\n"
+    "  --member PATTERN       only the members whose id matches PATTERN, a shell wildcard (* ? [...]) matched\n"
+    "                         against the id (\"Angle(gp_Dir) const\") or, with ::, against \"Class::id\"; repeatable\n"
+    "  --rounds N             N times every case's call count (calls 0 .. N*count-1; round 1 is the default run)\n"
+    "  --seed S               the suite seed, decimal or 0x hexadecimal (default 20261213, or TKML_COMPARE_SEED)\n"
+    "output:\n"
+    "  --all                  every class and member row, not only those that differ\n"
+    "  --summary              every class row, member rows only where they differ\n"
+    "  --json                 one JSON document on stdout instead of the table: one record per member\n"
+    "  --junit FILE           also write JUnit XML to FILE: one test suite per class, one test case per member\n"
+    "  --no-progress          no progress line on stderr (there is one only when stderr is a terminal)\n"
+    "other modes:\n"
+    "  --repro ID             re-run one call, ID as the report prints it: 'Class::member [family] #call';\n"
+    "                         prints every input draw and both results in %a (with --json, as JSON)\n"
+    "  --list                 list the selected cases (the ID without #call) and their calls; run nothing\n"
+    "  --bad-inputs [FILE]    write the bad-input table (docs/bad-inputs.md) to FILE, or to stdout\n"
+    "  --expect-differences   mismatches are data, not failures: exit 0 when calls differ (coverage and\n"
+    "                         harness problems still exit 1); for comparing another OCCT build with 7.6.3\n"
+    "  --help                 this text\n"
+    "\n"
+    "exit status: 0 every selected call identical and every selected member compared; 1 a call differs or a\n"
+    "member is not compared; 2 bad usage (unknown option, class, member or ID).\n";
+
+struct Options
 {
-  int cases = 0;
-  long long calls = 0;
-  long long identical = 0;
-  long long outcomeMismatches = 0;
-  long long beyond = 0;
-  std::uint64_t maxUlp = 0;
+  std::vector<std::string> classes;
+  std::vector<std::string> members;
+  int rounds = 1;
+  bool hasSeed = false;
+  std::uint64_t seed = 0;
+  bool all = false;
+  bool summary = false;
+  bool json = false;
+  std::string junit;
+  bool progress = true;
+  bool repro = false;
+  std::string reproId;
+  bool list = false;
+  bool badInputs = false;
+  std::string badInputsPath;
+  bool expectDifferences = false;
+  bool help = false;
 };
 
-std::string ulpText(std::uint64_t theUlp) { return theUlp == UINT64_MAX ? std::string("n/a") : std::to_string(theUlp); }
-
-// ---- the bad-input table ----
-
-//! The seed runPair gives a case (the suite seed mixed with an FNV-1a hash of the case's name), so the table
-//! is made from the very calls the comparison makes.
-std::uint64_t caseSeed(const cmp::Scenario& theCase)
+//! Bad usage: the message on stderr, exit status 2.
+int usageError(const std::string& theMessage)
 {
-  std::uint64_t aHash = 0xcbf29ce484222325ULL;
-  for (const char aChar : theCase.cls + "::" + theCase.member + "|" + theCase.family)
-  {
-    aHash ^= static_cast<unsigned char>(aChar);
-    aHash *= 0x100000001b3ULL;
-  }
-  return cmp::suiteSeed() ^ aHash;
+  std::fprintf(stderr, "tkml_compare_report: %s\n", theMessage.c_str());
+  return 2;
 }
 
-//! The input modes of cmp::In, in the order of the table, with what each feeds the draws.
-const char* const kModeNames[] = {"ordinary", "huge/tiny", "special", "mixed", "ties"};
-const char* const kModeMeaning[] = {
-    "values uniform in [-10, 10] (and whatever the case family builds: zero vectors, indices, ...)",
-    "magnitudes from 1e-300 to 1e300, either sign, a quarter of them ordinary",
-    "the special-value table: +-0, denormals (4.9e-324, 1e-310), +-inf, NaN, DBL_MIN, DBL_MAX, 1 +- eps, ...",
-    "each draw from any of the families above",
-    "small integers and halves: exact zeros, equal components, zero and parallel vectors"};
-
-int modeIndex(cmp::Mode theMode)
+//! A whole number in [theLow, theHigh] (decimal, or 0x hexadecimal when theHex), the whole text.
+bool parseWhole(const std::string& theText, unsigned long long theLow, unsigned long long theHigh, bool theHex,
+                unsigned long long& theValue)
 {
-  switch (theMode)
+  if (theText.empty() || theText[0] == '-' || theText[0] == '+' || theText[0] == ' ')
   {
-  case cmp::Mode::Ordinary:
-    return 0;
-  case cmp::Mode::Wide:
-    return 1;
-  case cmp::Mode::Special:
-    return 2;
-  case cmp::Mode::Mixed:
-    return 3;
-  default:
-    return 4;
+    return false;
   }
+  char* anEnd = nullptr;
+  errno = 0;
+  const unsigned long long aValue = std::strtoull(theText.c_str(), &anEnd, theHex ? 0 : 10);
+  if (errno != 0 || anEnd == nullptr || *anEnd != '\0' || aValue < theLow || aValue > theHigh)
+  {
+    return false;
+  }
+  theValue = aValue;
+  return true;
 }
 
-//! What the calls of one (class, member, family, mode) did on one side.
-struct SideTally
+//! Parses the command line; returns -1 to go on, else the exit status (2 for bad usage).
+int parseOptions(int theArgc, char** theArgv, Options& theOptions)
 {
-  std::map<std::string, long long> outcomes; //!< outcome ("none" or exception class) -> calls
-  long long withNan = 0;                     //!< calls whose emitted values or text held a NaN
-  long long withInf = 0;                     //!< ... an infinity
-};
-
-struct BadRow
-{
-  long long calls = 0;
-  long long differing = 0; //!< calls not identical to OCCT (0 while the suite is green)
-  SideTally side[2];
-};
-
-bool textHas(const std::string& theText, const char* theWord) { return theText.find(theWord) != std::string::npos; }
-
-void tally(SideTally& theTally, const cmp::Out& theOut)
-{
-  ++theTally.outcomes[theOut.outcome];
-  bool aNan = textHas(theOut.textOut, "nan"), anInf = textHas(theOut.textOut, "inf");
-  for (const double aValue : theOut.values)
+  for (int i = 1; i < theArgc; ++i)
   {
-    aNan = aNan || std::isnan(aValue);
-    anInf = anInf || std::isinf(aValue);
+    std::string anArg = theArgv[i];
+    std::string aValue;
+    bool hasInlineValue = false;
+    const std::string::size_type anEquals = anArg.find('=');
+    if (anArg.compare(0, 2, "--") == 0 && anEquals != std::string::npos)
+    {
+      aValue = anArg.substr(anEquals + 1);
+      anArg = anArg.substr(0, anEquals);
+      hasInlineValue = true;
+    }
+    const auto takeValue = [&](std::string& theTarget) -> bool
+    {
+      if (hasInlineValue)
+      {
+        theTarget = aValue;
+        return true;
+      }
+      if (i + 1 >= theArgc)
+      {
+        return false;
+      }
+      theTarget = theArgv[++i];
+      return true;
+    };
+    const bool isFlag = anArg == "--all" || anArg == "--summary" || anArg == "--json" || anArg == "--no-progress" ||
+                        anArg == "--list" || anArg == "--expect-differences" || anArg == "--help" || anArg == "-h";
+    if (isFlag && hasInlineValue)
+    {
+      return usageError("option " + anArg + " takes no value");
+    }
+    if (anArg == "--help" || anArg == "-h")
+    {
+      theOptions.help = true;
+    }
+    else if (anArg == "--all")
+    {
+      theOptions.all = true;
+    }
+    else if (anArg == "--summary")
+    {
+      theOptions.summary = true;
+    }
+    else if (anArg == "--json")
+    {
+      theOptions.json = true;
+    }
+    else if (anArg == "--no-progress")
+    {
+      theOptions.progress = false;
+    }
+    else if (anArg == "--list")
+    {
+      theOptions.list = true;
+    }
+    else if (anArg == "--expect-differences")
+    {
+      theOptions.expectDifferences = true;
+    }
+    else if (anArg == "--class" || anArg == "--member" || anArg == "--junit" || anArg == "--repro" ||
+             anArg == "--rounds" || anArg == "--seed")
+    {
+      std::string aText;
+      if (!takeValue(aText) || aText.empty())
+      {
+        return usageError("option " + anArg + " needs a value (--help lists the options)");
+      }
+      if (anArg == "--class")
+      {
+        theOptions.classes.push_back(aText);
+      }
+      else if (anArg == "--member")
+      {
+        theOptions.members.push_back(aText);
+      }
+      else if (anArg == "--junit")
+      {
+        theOptions.junit = aText;
+      }
+      else if (anArg == "--repro")
+      {
+        theOptions.repro = true;
+        theOptions.reproId = aText;
+      }
+      else if (anArg == "--rounds")
+      {
+        unsigned long long aRounds = 0;
+        if (!parseWhole(aText, 1, 1000000, false, aRounds))
+        {
+          return usageError("--rounds takes a whole number from 1 to 1000000, not '" + aText + "'");
+        }
+        theOptions.rounds = static_cast<int>(aRounds);
+      }
+      else
+      {
+        unsigned long long aSeed = 0;
+        if (!parseWhole(aText, 0, ULLONG_MAX, true, aSeed))
+        {
+          return usageError("--seed takes a whole number (decimal or 0x hexadecimal), not '" + aText + "'");
+        }
+        theOptions.hasSeed = true;
+        theOptions.seed = aSeed;
+      }
+    }
+    else if (anArg == "--bad-inputs")
+    {
+      theOptions.badInputs = true;
+      if (hasInlineValue)
+      {
+        theOptions.badInputsPath = aValue;
+      }
+      else if (i + 1 < theArgc && theArgv[i + 1][0] != '-')
+      {
+        theOptions.badInputsPath = theArgv[++i];
+      }
+    }
+    else
+    {
+      return usageError("unknown option '" + std::string(theArgv[i]) + "' (--help lists the options)");
+    }
   }
-  theTally.withNan += aNan ? 1 : 0;
-  theTally.withInf += anInf ? 1 : 0;
+  const int aModes = (theOptions.repro ? 1 : 0) + (theOptions.list ? 1 : 0) + (theOptions.badInputs ? 1 : 0);
+  if (aModes > 1)
+  {
+    return usageError("--repro, --list and --bad-inputs are modes of their own: give one of them");
+  }
+  if (theOptions.repro && (!theOptions.classes.empty() || !theOptions.members.empty() || theOptions.rounds != 1))
+  {
+    return usageError("--repro names its call: it takes no --class, --member or --rounds");
+  }
+  return -1;
 }
 
-//! "none 180, Standard_ConstructionError 20", most frequent first.
-std::string outcomeText(const SideTally& theTally)
+std::string joined(const std::vector<std::string>& theItems, const char* theSeparator)
 {
-  std::vector<std::pair<long long, std::string>> anOrder;
-  for (const auto& anEntry : theTally.outcomes)
-  {
-    anOrder.emplace_back(-anEntry.second, anEntry.first);
-  }
-  std::sort(anOrder.begin(), anOrder.end());
   std::string aText;
-  for (const auto& anEntry : anOrder)
+  for (std::size_t i = 0; i < theItems.size(); ++i)
   {
-    aText += (aText.empty() ? "" : ", ") + anEntry.second + " " + std::to_string(-anEntry.first);
+    aText += (i == 0 ? "" : theSeparator) + theItems[i];
   }
   return aText;
 }
 
-std::string nonFiniteText(const SideTally& theTally)
+bool memberMatches(const std::string& theClass, const std::string& theMember,
+                   const std::vector<std::string>& thePatterns)
 {
-  if (theTally.withNan == 0 && theTally.withInf == 0)
+  if (thePatterns.empty())
   {
-    return "-";
+    return true;
   }
-  std::string aText;
-  if (theTally.withNan > 0)
+  for (const std::string& aPattern : thePatterns)
   {
-    aText += "NaN " + std::to_string(theTally.withNan);
-  }
-  if (theTally.withInf > 0)
-  {
-    aText += (aText.empty() ? "" : ", ") + std::string("inf ") + std::to_string(theTally.withInf);
-  }
-  return aText;
-}
-
-//! The clone's cell: "same" when it says what OCCT's says.
-std::string cloneText(const std::string& theOcct, const std::string& theClone)
-{
-  return theOcct == theClone ? std::string("same") : theClone;
-}
-
-//! A table row is worth printing when some call threw or gave a non-finite result on either side.
-bool remarkable(const BadRow& theRow)
-{
-  for (const SideTally& aSide : theRow.side)
-  {
-    if (aSide.withNan > 0 || aSide.withInf > 0 || aSide.outcomes.size() > 1 ||
-        (aSide.outcomes.size() == 1 && aSide.outcomes.begin()->first != "none"))
+    const std::string aSubject = aPattern.find("::") != std::string::npos ? theClass + "::" + theMember : theMember;
+    if (fnmatch(aPattern.c_str(), aSubject.c_str(), 0) == 0)
     {
       return true;
     }
   }
-  return theRow.differing > 0;
+  return false;
 }
 
-std::string cell(const std::string& theText)
+//! The progress line on stderr: shown after the first second of a run, only when stderr is a terminal.
+class Progress
 {
-  std::string aCell;
-  for (const char aChar : theText)
+public:
+  Progress(bool theWanted, long long theTotalCalls, std::size_t theTotalCases)
+      : myOn(theWanted && isatty(STDERR_FILENO) != 0), myTotalCalls(theTotalCalls), myTotalCases(theTotalCases),
+        myStart(std::chrono::steady_clock::now()), myLast(myStart)
   {
-    if (aChar == '|')
-    {
-      aCell += '\\';
-    }
-    aCell += aChar;
   }
-  return aCell;
+
+  void startCase(const std::string& theKey)
+  {
+    myKey = theKey;
+    myCaseCalls = 0;
+  }
+
+  void update(long long theCaseCalls)
+  {
+    myCaseCalls = theCaseCalls;
+    if (!myOn)
+    {
+      return;
+    }
+    const auto aNow = std::chrono::steady_clock::now();
+    if (aNow - myStart < std::chrono::seconds(1) || aNow - myLast < std::chrono::milliseconds(250))
+    {
+      return;
+    }
+    myLast = aNow;
+    const long long aDone = myCallsBefore + myCaseCalls;
+    const double aSeconds = std::chrono::duration<double>(aNow - myStart).count();
+    const double aShare = myTotalCalls > 0 ? static_cast<double>(aDone) / static_cast<double>(myTotalCalls) : 0.0;
+    const double aLeft = aShare > 0.0 ? aSeconds * (1.0 - aShare) / aShare : 0.0;
+    std::string aKey = myKey;
+    const std::size_t kKeyWidth = 60;
+    if (aKey.size() > kKeyWidth)
+    {
+      aKey = aKey.substr(0, kKeyWidth - 3) + "...";
+    }
+    std::fprintf(stderr, "\r\033[K%3.0f%%  case %zu/%zu  %lld/%lld calls  %.0f s, about %.0f s left  %s",
+                 100.0 * aShare, myCase + 1, myTotalCases, aDone, myTotalCalls, aSeconds, aLeft, aKey.c_str());
+    std::fflush(stderr);
+    myShown = true;
+  }
+
+  void endCase()
+  {
+    myCallsBefore += myCaseCalls;
+    ++myCase;
+  }
+
+  void finish()
+  {
+    if (myShown)
+    {
+      std::fprintf(stderr, "\r\033[K");
+      std::fflush(stderr);
+    }
+  }
+
+private:
+  bool myOn;
+  bool myShown = false;
+  long long myTotalCalls;
+  std::size_t myTotalCases;
+  std::size_t myCase = 0;
+  long long myCallsBefore = 0;
+  long long myCaseCalls = 0;
+  std::string myKey;
+  std::chrono::steady_clock::time_point myStart;
+  std::chrono::steady_clock::time_point myLast;
+};
+
+std::string ulpText(std::uint64_t theUlp) { return theUlp == UINT64_MAX ? std::string("n/a") : std::to_string(theUlp); }
+
+void printRow(const std::string& theClass, const std::string& theMember, const report::MemberRow& theRow)
+{
+  std::printf("%-18s %-62s %5d %9lld %9lld %7s %8lld\n", theClass.c_str(), theMember.c_str(), theRow.cases,
+              theRow.calls, theRow.identical, ulpText(theRow.maxUlp).c_str(), theRow.outcomeMismatches);
 }
 
-//! Runs every call of every case once more, keeping per-call outcomes, and writes the Markdown table.
-int writeBadInputs(const std::vector<cmp::Pair>& thePairs, const char* thePath)
+//! The header: what is compared with what.
+void printHeader(const report::Run& theRun)
 {
-  typedef std::map<std::string, std::map<int, BadRow>> ByFamily; // family -> mode -> row
-  std::map<std::string, std::map<std::string, ByFamily>> aRows;  // class -> member -> ...
-  BadRow aModeTotals[5];
-  long long aTotalCalls = 0, aTotalDiffering = 0;
+  const cmp::Reference& aRef = theRun.reference;
+  std::printf("TKMath-lite against OpenCASCADE %s, same process\n",
+              aRef.version.empty() ? "(version unknown)" : aRef.version.c_str());
+  std::printf("  OCCT headers  %s\n", aRef.headers.empty() ? "(unknown)" : aRef.headers.c_str());
+  std::printf("  OCCT library  %s (OCCT build type %s; its compiled members raise exceptions: %s)\n",
+              aRef.library.empty() ? "(unknown)" : aRef.library.c_str(),
+              aRef.buildType.empty() ? "unknown" : aRef.buildType.c_str(),
+              theRun.compiledMembersRaise < 0 ? "unknown" : (theRun.compiledMembersRaise == 1 ? "yes" : "no"));
+  std::printf("  run           seed %" PRIu64 ", rounds %d, classes: %s, members: %s, user-side defines: %s\n",
+              theRun.seed, theRun.rounds, theRun.classes.c_str(), theRun.members.c_str(),
+              theRun.userDefines.empty() ? "none" : theRun.userDefines.c_str());
+  if (aRef.versionHex != 0 && aRef.versionHex != 0x070603)
+  {
+    std::printf("  note          the clone reproduces OCCT 7.6.3: what differs below is what OCCT %s changed "
+                "(--expect-differences reports it as data)\n",
+                aRef.version.c_str());
+  }
+  if (theRun.compiledMembersRaise == 0)
+  {
+    std::printf("  note          this OCCT's compiled members do not raise (built with No_Exception): expect outcome "
+                "mismatches where OCCT 7.6.3 throws\n");
+  }
+  std::printf("\n");
+}
+
+void printTable(const report::Run& theRun, bool theAll, bool theSummary)
+{
+  std::map<std::string, std::vector<const report::MemberRow*>> aByClass;
+  for (const report::MemberRow& aRow : theRun.rows)
+  {
+    aByClass[aRow.cls].push_back(&aRow);
+  }
+  bool hasHeading = false;
+  for (const auto& aClass : aByClass)
+  {
+    report::MemberRow aClassRow;
+    bool aClassDiffers = false;
+    for (const report::MemberRow* aRow : aClass.second)
+    {
+      aClassRow.cases += aRow->cases;
+      aClassRow.calls += aRow->calls;
+      aClassRow.identical += aRow->identical;
+      aClassRow.outcomeMismatches += aRow->outcomeMismatches;
+      aClassRow.maxUlp = std::max(aClassRow.maxUlp, aRow->maxUlp);
+      aClassDiffers = aClassDiffers || aRow->differs();
+    }
+    if (!theAll && !theSummary && !aClassDiffers)
+    {
+      continue;
+    }
+    if (!hasHeading)
+    {
+      std::printf("%-18s %-62s %5s %9s %9s %7s %8s\n", "class", "member", "cases", "calls", "identical", "max ulp",
+                  "outcome");
+      std::printf("%-18s %-62s %5s %9s %9s %7s %8s\n", "", "", "", "", "", "", "mismatch");
+      hasHeading = true;
+    }
+    for (const report::MemberRow* aRow : aClass.second)
+    {
+      if (theAll || aRow->differs())
+      {
+        printRow(aClass.first, aRow->member, *aRow);
+      }
+    }
+    printRow(aClass.first, "(all " + std::to_string(aClass.second.size()) + " members)", aClassRow);
+  }
+  if (!hasHeading)
+  {
+    std::printf("no member differs (--all prints every class and member row)\n");
+  }
+}
+
+void printSummary(const report::Run& theRun)
+{
+  std::printf("total: %zu members, %zu cases, %lld calls, %lld bit-identical, %lld outcome mismatches, %lld beyond "
+              "tolerance\n",
+              theRun.rows.size(), theRun.cases, theRun.calls(), theRun.identical(), theRun.outcomeMismatches(),
+              theRun.beyond());
+  std::printf("coverage: %zu public members in scope%s, %zu without a comparison, %zu left out for this OCCT, %zu "
+              "unknown ids\n",
+              theRun.required, theRun.filtered ? " (of the selection)" : "", theRun.coverage.uncovered.size(),
+              theRun.coverage.leftOut.size(), theRun.coverage.unknown.size());
+  for (const std::string& aMember : theRun.coverage.uncovered)
+  {
+    std::printf("  not compared: %s\n", aMember.c_str());
+  }
+  for (const cmp::LeftOut& aNote : theRun.coverage.leftOut)
+  {
+    std::printf("  left out: %s::%s: %s (%s:%d)\n", aNote.cls.c_str(), aNote.member.c_str(), aNote.reason.c_str(),
+                aNote.file.c_str(), aNote.line);
+  }
+  for (const std::string& aMember : theRun.coverage.unknown)
+  {
+    std::printf("  unknown member id in a case: %s\n", aMember.c_str());
+  }
+  for (const std::string& aProblem : theRun.problems)
+  {
+    std::printf("  harness: %s\n", aProblem.c_str());
+  }
+  std::printf("\n");
+}
+
+void printMismatches(const report::Run& theRun)
+{
+  const std::size_t aCount = theRun.mismatchingMembers();
+  if (aCount == 0)
+  {
+    return;
+  }
+  std::printf("\nmismatches: %zu members; the first %zu differing calls of each, inputs and results in %%a "
+              "(--repro ID re-runs one)\n\n",
+              aCount, report::kShownMismatches);
+  for (const report::MemberRow& aRow : theRun.rows)
+  {
+    if (aRow.mismatch())
+    {
+      std::printf("DIFFERS: %s\n", report::mismatchBlock(theRun, aRow).c_str());
+    }
+  }
+}
+
+void printResult(const report::Run& theRun)
+{
+  const std::string aScope = theRun.filtered ? "every selected member" : "every member";
+  const std::size_t aMismatching = theRun.mismatchingMembers();
+  if (!theRun.coverageClean())
+  {
+    std::printf("\nRESULT: the comparison is incomplete (members not compared or harness problems, see above)%s\n",
+                aMismatching > 0 ? "; calls differ too" : "");
+  }
+  else if (aMismatching == 0)
+  {
+    std::printf("\nRESULT: %s covered, every call identical to OCCT\n", aScope.c_str());
+  }
+  else if (theRun.expectDifferences)
+  {
+    std::printf("\nRESULT: %zu members differ from OCCT %s, reported as data (--expect-differences)\n", aMismatching,
+                theRun.reference.version.c_str());
+  }
+  else
+  {
+    std::printf("\nRESULT: differences found: %zu members differ from OCCT (see above)\n", aMismatching);
+  }
+}
+
+//! "Class::member [family] #call" -> the case key and the call index.
+bool parseCallId(const std::string& theId, std::string& theKey, int& theCall)
+{
+  const std::string::size_type aHash = theId.rfind('#');
+  if (aHash == std::string::npos || aHash == 0)
+  {
+    return false;
+  }
+  unsigned long long aCall = 0;
+  if (!parseWhole(theId.substr(aHash + 1), 0, INT_MAX, false, aCall))
+  {
+    return false;
+  }
+  std::string::size_type anEnd = aHash;
+  while (anEnd > 0 && theId[anEnd - 1] == ' ')
+  {
+    --anEnd;
+  }
+  theKey = theId.substr(0, anEnd);
+  theCall = static_cast<int>(aCall);
+  return true;
+}
+
+std::string callId(const cmp::Scenario& theCase, int theCall)
+{
+  return cmp::caseKey(theCase) + " #" + std::to_string(theCall);
+}
+
+int runRepro(const Options& theOptions, const std::vector<cmp::Pair>& thePairs, const report::Run& theRun)
+{
+  std::string aKey;
+  int aCall = 0;
+  if (!parseCallId(theOptions.reproId, aKey, aCall))
+  {
+    return usageError("--repro takes a call id as the report prints it, 'Class::member [family] #call', not '" +
+                      theOptions.reproId + "'");
+  }
+  const cmp::Pair* aFound = nullptr;
+  std::vector<std::string> aSameMember;
   for (const cmp::Pair& aPair : thePairs)
   {
-    const cmp::Scenario& aCase = *aPair.occt;
-    const std::uint64_t aSeed = caseSeed(aCase);
-    const int aCount = std::max(aCase.cases, aPair.clone->cases);
-    for (int aCall = 0; aCall < aCount; ++aCall)
+    if (cmp::caseKey(*aPair.occt) == aKey)
     {
-      cmp::In anInOcct(aSeed, aCall);
-      cmp::In anInClone(aSeed, aCall);
-      cmp::Out anOutOcct;
-      cmp::Out anOutClone;
-      aCase.runner(aCase.body, anInOcct, anOutOcct);
-      aPair.clone->runner(aPair.clone->body, anInClone, anOutClone);
-      const bool aSame = cmp::compareOutputs(anOutOcct, anOutClone).ulp <= aCase.maxUlp;
-      const int aMode = modeIndex(cmp::In(aSeed, aCall).mode());
-      for (BadRow* aRow : {&aRows[aCase.cls][aCase.member][aCase.family][aMode], &aModeTotals[aMode]})
-      {
-        ++aRow->calls;
-        aRow->differing += aSame ? 0 : 1;
-        tally(aRow->side[0], anOutOcct);
-        tally(aRow->side[1], anOutClone);
-      }
-      ++aTotalCalls;
-      aTotalDiffering += aSame ? 0 : 1;
+      aFound = &aPair;
+    }
+    else if (aKey.compare(0, aPair.occt->cls.size() + 2 + aPair.occt->member.size(),
+                          aPair.occt->cls + "::" + aPair.occt->member) == 0)
+    {
+      aSameMember.push_back(cmp::caseKey(*aPair.occt));
     }
   }
-
-  std::ostringstream aDoc;
-  aDoc << "# Bad inputs: what OCCT 7.6.3 and TKMath-lite do\n\n"
-       << "Generated by `tkml_compare_report --bad-inputs docs/bad-inputs.md` from the comparison suite "
-       << "(seed " << cmp::suiteSeed()
-       << ", user-side defines: " << (std::strlen(TKML_USER_DEFINES_TEXT) == 0 ? "none" : TKML_USER_DEFINES_TEXT)
-       << "); do not edit by hand. Every call of every case ran on both libraries in one process: " << aTotalCalls
-       << " calls, " << aTotalDiffering << " not identical to OCCT.\n\n"
-       << "An outcome is `none` (the call returned) or the class of the exception that escaped. "
-       << "\"NaN\" and \"inf\" count the calls whose results (every value the case emitted, and its text) held "
-       << "at least one NaN or infinity. Inputs are grouped by the case family (the third argument of "
-       << "`CMP_CASE`: `indices` draws indices 0, 4, -1, 5, -3, INT_MIN and INT_MAX besides 1..3; `zero`, "
-       << "`parallel`, `tiny`, `nullscale`, `gimbal`, `boundary`, ... build the degenerate input they name; "
-       << "`random` draws through the builders, which mix in zero and parallel vectors, singular matrices and "
-       << "enum values outside their range) and by the input mode of the call:\n\n"
-       << "| input mode | draws |\n| --- | --- |\n";
-  for (int aMode = 0; aMode < 5; ++aMode)
+  if (aFound == nullptr)
   {
-    aDoc << "| " << kModeNames[aMode] << " | " << cell(kModeMeaning[aMode]) << " |\n";
+    return usageError("no case '" + aKey + "'" +
+                      (aSameMember.empty() ? std::string(" (--list shows the cases)")
+                                           : "; that member's cases: " + joined(aSameMember, ", ")));
   }
-  aDoc << "\nThe clone's columns say \"same\" where its outcomes or NaN/inf counts equal OCCT's.\n"
-       << "\n## All members, by input mode\n\n"
-       << "| input mode | calls | OCCT outcomes | clone | NaN/inf, OCCT | clone |\n"
-       << "| --- | ---: | --- | --- | --- | --- |\n";
-  for (int aMode = 0; aMode < 5; ++aMode)
+  report::ShownCall aShown;
+  aShown.id = callId(*aFound->occt, aCall);
+  aShown.replay = cmp::replayCall(*aFound, aCall);
+  if (theOptions.json)
   {
-    const BadRow& aRow = aModeTotals[aMode];
-    aDoc << "| " << kModeNames[aMode] << " | " << aRow.calls << " | " << outcomeText(aRow.side[0]) << " | "
-         << cloneText(outcomeText(aRow.side[0]), outcomeText(aRow.side[1])) << " | " << nonFiniteText(aRow.side[0])
-         << " | " << cloneText(nonFiniteText(aRow.side[0]), nonFiniteText(aRow.side[1])) << " |\n";
+    std::printf("%s\n", report::jsonCall(aShown).c_str());
   }
-
-  long long aQuiet = 0, aShown = 0;
-  std::ostringstream aTable;
-  aTable << "| class | member | family | input mode | calls | OCCT outcomes | clone | NaN/inf, OCCT | clone |\n"
-         << "| --- | --- | --- | --- | ---: | --- | --- | --- | --- |\n";
-  for (const auto& aClass : aRows)
+  else
   {
-    for (const auto& aMember : aClass.second)
-    {
-      for (const auto& aFamily : aMember.second)
-      {
-        for (const auto& aMode : aFamily.second)
-        {
-          const BadRow& aRow = aMode.second;
-          if (!remarkable(aRow))
-          {
-            ++aQuiet;
-            continue;
-          }
-          ++aShown;
-          aTable << "| " << aClass.first << " | `" << cell(aMember.first) << "` | " << aFamily.first << " | "
-                 << kModeNames[aMode.first] << " | " << aRow.calls << " | " << outcomeText(aRow.side[0])
-                 << (aRow.differing > 0 ? " **(" + std::to_string(aRow.differing) + " calls differ)**" : "") << " | "
-                 << cloneText(outcomeText(aRow.side[0]), outcomeText(aRow.side[1])) << " | "
-                 << nonFiniteText(aRow.side[0]) << " | "
-                 << cloneText(nonFiniteText(aRow.side[0]), nonFiniteText(aRow.side[1])) << " |\n";
-        }
-      }
-    }
+    std::printf("TKMath-lite against OpenCASCADE %s, seed %" PRIu64 ", case at %s:%d\n",
+                theRun.reference.version.c_str(), theRun.seed, aFound->occt->file.c_str(), aFound->occt->line);
+    std::printf("%s", report::callBlock(theRun, aShown, "", 0).c_str());
+    std::printf("RESULT: %s\n", aShown.replay.diff.identical    ? "identical to OCCT"
+                                : aShown.replay.beyondTolerance ? "differs from OCCT"
+                                                                : "within the case's stated tolerance");
   }
-  aDoc << "\n## Per member\n\n"
-       << aShown << " rows where some call threw or gave a NaN or an infinity; the other " << aQuiet
-       << " (class, member, family, mode) groups returned finite results on every call, on both sides.\n\n"
-       << aTable.str();
-
-  if (thePath == nullptr)
+  if (!aShown.replay.beyondTolerance)
   {
-    std::cout << aDoc.str();
-    return aTotalDiffering == 0 ? 0 : 1;
+    return 0;
   }
-  std::ofstream aFile(thePath, std::ios::binary);
-  aFile << aDoc.str();
-  if (!aFile)
-  {
-    std::fprintf(stderr, "cannot write %s\n", thePath);
-    return 2;
-  }
-  std::printf("wrote %s: %lld calls, %lld rows, %lld calls not identical to OCCT\n", thePath, aTotalCalls, aShown,
-              aTotalDiffering);
-  return aTotalDiffering == 0 ? 0 : 1;
+  return theOptions.expectDifferences ? 0 : 1;
 }
 } // namespace
 
 int main(int argc, char** argv)
 {
-  bool aVerbose = true; // every member row; --summary prints the class rows only
-  bool aBadInputs = false;
-  const char* aBadInputsPath = nullptr; // --bad-inputs alone prints the table
-  for (int i = 1; i < argc; ++i)
+  Options anOptions;
+  const int aParsed = parseOptions(argc, argv, anOptions);
+  if (aParsed >= 0)
   {
-    if (std::strcmp(argv[i], "--summary") == 0)
+    return aParsed;
+  }
+  if (anOptions.help)
+  {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (anOptions.hasSeed)
+  {
+    cmp::setSuiteSeed(anOptions.seed);
+  }
+
+  report::Run aRun;
+  aRun.program = argv[0];
+  aRun.reference = cmp::reference();
+  aRun.seed = cmp::suiteSeed();
+  aRun.rounds = anOptions.rounds;
+  aRun.userDefines = TKML_USER_DEFINES_TEXT;
+  aRun.expectDifferences = anOptions.expectDifferences;
+
+  std::vector<cmp::Pair> aPairs = cmp::pairedCases(aRun.problems);
+  const std::vector<cmp::LeftOut> aLeftOut = cmp::leftOutMembers(aRun.problems);
+  if (anOptions.repro)
+  {
+    return runRepro(anOptions, aPairs, aRun);
+  }
+
+  // the selection
+  std::set<std::string> aKnownClasses;
+  for (const cmp::Pair& aPair : aPairs)
+  {
+    aKnownClasses.insert(aPair.occt->cls);
+  }
+  for (const cmp::LeftOut& aNote : aLeftOut)
+  {
+    aKnownClasses.insert(aNote.cls);
+  }
+  for (const std::string& aClass : anOptions.classes)
+  {
+    if (aKnownClasses.count(aClass) == 0)
     {
-      aVerbose = false;
+      return usageError("unknown class '" + aClass + "'; the classes: " +
+                        joined(std::vector<std::string>(aKnownClasses.begin(), aKnownClasses.end()), " "));
     }
-    else if (std::strcmp(argv[i], "--bad-inputs") == 0)
+  }
+  const auto isSelected = [&anOptions](const std::string& theClass, const std::string& theMember)
+  {
+    const bool aClassOk = anOptions.classes.empty() || std::find(anOptions.classes.begin(), anOptions.classes.end(),
+                                                                 theClass) != anOptions.classes.end();
+    return aClassOk && memberMatches(theClass, theMember, anOptions.members);
+  };
+  std::vector<cmp::Pair> aSelected;
+  for (const cmp::Pair& aPair : aPairs)
+  {
+    if (isSelected(aPair.occt->cls, aPair.occt->member))
     {
-      aBadInputs = true;
-      if (i + 1 < argc && argv[i + 1][0] != '-')
-      {
-        aBadInputsPath = argv[++i];
-      }
+      aSelected.push_back(aPair);
+    }
+  }
+  std::vector<cmp::LeftOut> aSelectedLeftOut;
+  for (const cmp::LeftOut& aNote : aLeftOut)
+  {
+    if (isSelected(aNote.cls, aNote.member))
+    {
+      aSelectedLeftOut.push_back(aNote);
+    }
+  }
+  if (!anOptions.members.empty() && aSelected.empty() && aSelectedLeftOut.empty())
+  {
+    return usageError("no member" + std::string(anOptions.classes.empty() ? "" : " of the selected classes") +
+                      " matches " + joined(anOptions.members, " or ") + " (--list shows the members)");
+  }
+  aRun.filtered = !anOptions.classes.empty() || !anOptions.members.empty();
+  aRun.classes = anOptions.classes.empty() ? "all" : joined(anOptions.classes, " ");
+  aRun.members = anOptions.members.empty() ? "all" : joined(anOptions.members, " or ");
+  for (const cmp::Pair& aPair : aSelected)
+  {
+    if (cmp::callCount(aPair, anOptions.rounds) > INT_MAX)
+    {
+      return usageError("--rounds " + std::to_string(anOptions.rounds) + " gives " + cmp::caseKey(*aPair.occt) +
+                        " more than " + std::to_string(INT_MAX) + " calls");
     }
   }
 
-  std::vector<std::string> aProblems;
-  const std::vector<cmp::Pair> aPairs = cmp::pairedCases(aProblems);
-  if (aBadInputs)
+  if (anOptions.list)
   {
-    for (const std::string& aProblem : aProblems)
+    for (const cmp::Pair& aPair : aSelected)
+    {
+      std::printf("%s\t%lld\n", cmp::caseKey(*aPair.occt).c_str(), cmp::callCount(aPair, anOptions.rounds));
+    }
+    for (const cmp::LeftOut& aNote : aSelectedLeftOut)
+    {
+      std::printf("%s::%s\tleft out: %s\n", aNote.cls.c_str(), aNote.member.c_str(), aNote.reason.c_str());
+    }
+    return 0;
+  }
+  if (anOptions.badInputs)
+  {
+    for (const std::string& aProblem : aRun.problems)
     {
       std::fprintf(stderr, "harness: %s\n", aProblem.c_str());
     }
-    return writeBadInputs(aPairs, aBadInputsPath);
+    return report::writeBadInputs(
+        aSelected, anOptions.badInputsPath.empty() ? nullptr : anOptions.badInputsPath.c_str(), TKML_USER_DEFINES_TEXT);
   }
-  std::map<std::string, std::map<std::string, Row>> aTable;
-  std::vector<std::string> aFailures;
-  for (const cmp::Pair& aPair : aPairs)
+
+  // the run
+  aRun.compiledMembersRaise =
+      aRun.reference.compiledMembersRaise != nullptr ? aRun.reference.compiledMembersRaise() : -1;
+  long long aTotalCalls = 0;
+  for (const cmp::Pair& aPair : aSelected)
   {
-    const cmp::CaseResult aResult = cmp::runPair(aPair);
-    Row& aRow = aTable[aPair.occt->cls][aPair.occt->member];
+    aTotalCalls += cmp::callCount(aPair, anOptions.rounds);
+  }
+  Progress aProgress(anOptions.progress, aTotalCalls, aSelected.size());
+  cmp::RunOptions aRunOptions;
+  aRunOptions.rounds = anOptions.rounds;
+  aRunOptions.keptMismatches = report::kShownMismatches;
+  aRunOptions.progress = [&aProgress](long long theCalls) { aProgress.update(theCalls); };
+  std::map<std::string, std::map<std::string, report::MemberRow>> aTable;
+  for (const cmp::Pair& aPair : aSelected)
+  {
+    aProgress.startCase(cmp::caseKey(*aPair.occt));
+    const auto aStart = std::chrono::steady_clock::now();
+    const cmp::CaseResult aResult = cmp::runPair(aPair, aRunOptions);
+    const double aSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - aStart).count();
+    aProgress.endCase();
+    report::MemberRow& aRow = aTable[aPair.occt->cls][aPair.occt->member];
+    aRow.cls = aPair.occt->cls;
+    aRow.member = aPair.occt->member;
     ++aRow.cases;
     aRow.calls += aResult.calls;
     aRow.identical += aResult.identical;
     aRow.outcomeMismatches += aResult.outcomeMismatches;
     aRow.beyond += aResult.beyondTolerance;
     aRow.maxUlp = std::max(aRow.maxUlp, aResult.maxUlp);
-    if (aResult.beyondTolerance > 0 || aResult.outcomeMismatches > 0)
+    aRow.seconds += aSeconds;
+    for (const int aCall : aResult.mismatchCalls)
     {
-      for (const std::string& aText : aResult.firstFailures)
+      if (aRow.shown.size() < report::kShownMismatches)
       {
-        aFailures.push_back(aPair.occt->cls + "::" + aPair.occt->member + " [" + aPair.occt->family + "] " + aText);
+        report::ShownCall aShown;
+        aShown.id = callId(*aPair.occt, aCall);
+        aShown.replay = cmp::replayCall(aPair, aCall);
+        aRow.shown.push_back(aShown);
       }
     }
   }
-
-  std::printf("TKMath-lite against OpenCASCADE 7.6.3, same process, seed %" PRIu64 "\n\n", cmp::suiteSeed());
-  std::printf("%-18s %-62s %5s %9s %9s %7s %8s\n", "class", "member", "cases", "calls", "identical", "max ulp",
-              "outcome");
-  std::printf("%-18s %-62s %5s %9s %9s %7s %8s\n", "", "", "", "", "", "", "mismatch");
-  long long aTotalCalls = 0, aTotalIdentical = 0, aTotalOutcome = 0, aTotalBeyond = 0;
-  std::size_t aTotalMembers = 0;
-  for (const auto& aClass : aTable)
+  aProgress.finish();
+  for (auto& aClass : aTable)
   {
-    Row aClassRow;
-    for (const auto& aMember : aClass.second)
+    for (auto& aMember : aClass.second)
     {
-      const Row& aRow = aMember.second;
-      if (aVerbose || aRow.identical != aRow.calls)
-      {
-        std::printf("%-18s %-62s %5d %9lld %9lld %7s %8lld\n", aClass.first.c_str(), aMember.first.c_str(), aRow.cases,
-                    aRow.calls, aRow.identical, ulpText(aRow.maxUlp).c_str(), aRow.outcomeMismatches);
-      }
-      aClassRow.cases += aRow.cases;
-      aClassRow.calls += aRow.calls;
-      aClassRow.identical += aRow.identical;
-      aClassRow.outcomeMismatches += aRow.outcomeMismatches;
-      aClassRow.maxUlp = std::max(aClassRow.maxUlp, aRow.maxUlp);
-      aTotalBeyond += aRow.beyond;
+      aRun.rows.push_back(aMember.second);
     }
-    std::printf("%-18s %-62s %5d %9lld %9lld %7s %8lld\n", aClass.first.c_str(),
-                ("(all " + std::to_string(aClass.second.size()) + " members)").c_str(), aClassRow.cases,
-                aClassRow.calls, aClassRow.identical, ulpText(aClassRow.maxUlp).c_str(), aClassRow.outcomeMismatches);
-    aTotalCalls += aClassRow.calls;
-    aTotalIdentical += aClassRow.identical;
-    aTotalOutcome += aClassRow.outcomeMismatches;
-    aTotalMembers += aClass.second.size();
   }
-  std::printf("\ntotal: %zu members, %zu cases, %lld calls, %lld bit-identical, %lld outcome mismatches, %lld beyond "
-              "tolerance\n",
-              aTotalMembers, aPairs.size(), aTotalCalls, aTotalIdentical, aTotalOutcome, aTotalBeyond);
+  aRun.cases = aSelected.size();
 
-  std::string anError;
-  const std::vector<std::string> aRequired = cmp::requiredMembers(TKML_MEMBERS_FILE, anError);
-  const cmp::Coverage aCoverage = cmp::checkCoverage(aPairs, aRequired);
-  std::printf("coverage: %zu public members in scope, %zu without a comparison, %zu unknown ids\n", aRequired.size(),
-              aCoverage.uncovered.size(), aCoverage.unknown.size());
-  for (const std::string& aMember : aCoverage.uncovered)
+  // the coverage of the selection
+  std::string aListError;
+  std::vector<std::string> aRequired;
+  for (const std::string& aMember : cmp::requiredMembers(TKML_MEMBERS_FILE, aListError))
   {
-    std::printf("  not compared: %s\n", aMember.c_str());
+    const std::string::size_type aColons = aMember.find("::");
+    if (aColons != std::string::npos && isSelected(aMember.substr(0, aColons), aMember.substr(aColons + 2)))
+    {
+      aRequired.push_back(aMember);
+    }
   }
-  for (const std::string& aMember : aCoverage.unknown)
+  if (!aListError.empty())
   {
-    std::printf("  unknown member id in a case: %s\n", aMember.c_str());
+    aRun.problems.push_back(aListError);
   }
-  for (const std::string& aProblem : aProblems)
-  {
-    std::printf("  harness: %s\n", aProblem.c_str());
-  }
-  if (!anError.empty())
-  {
-    std::printf("  %s\n", anError.c_str());
-  }
-  for (const std::string& aFailure : aFailures)
-  {
-    std::printf("  DIFFERS: %s\n", aFailure.c_str());
-  }
+  aRun.required = aRequired.size();
+  aRun.coverage = cmp::checkCoverage(aSelected, aRequired, aSelectedLeftOut);
 
-  const bool aClean = aTotalBeyond == 0 && aTotalOutcome == 0 && aCoverage.uncovered.empty() &&
-                      aCoverage.unknown.empty() && aProblems.empty() && anError.empty() && !aPairs.empty();
-  std::printf("\n%s\n", aClean ? "RESULT: every member covered, every call identical to OCCT"
-                               : "RESULT: differences found (see above)");
-  return aClean ? 0 : 1;
+  if (!anOptions.junit.empty())
+  {
+    std::ofstream aFile(anOptions.junit, std::ios::binary);
+    aFile << report::junitReport(aRun);
+    if (!aFile)
+    {
+      std::fprintf(stderr, "tkml_compare_report: cannot write %s\n", anOptions.junit.c_str());
+      return 2;
+    }
+  }
+  if (anOptions.json)
+  {
+    std::fputs(report::jsonReport(aRun).c_str(), stdout);
+    return aRun.exitStatus();
+  }
+  printHeader(aRun);
+  printSummary(aRun);
+  printTable(aRun, anOptions.all, anOptions.summary);
+  printMismatches(aRun);
+  printResult(aRun);
+  return aRun.exitStatus();
 }

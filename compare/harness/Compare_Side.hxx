@@ -21,6 +21,22 @@
 #error "compile a comparison file with exactly one of CMP_SIDE_OCCT and CMP_SIDE_CLONE"
 #endif
 
+// The version of the reference OCCT (its OCC_VERSION_HEX, 0x070603 for 7.6.3), the same number on both sides, so
+// that a case which does not compile against some OCCT can be guarded on both alike:
+//   #if CMP_OCCT_VERSION_HEX >= 0x070800
+//   CMP_LEFT_OUT(gp_Foo, "Bar() const", "gp_Foo::Bar was removed in OCCT 7.8");
+//   #else
+//   CMP_CASE(gp_Foo, "Bar() const", random) { ... }
+//   #endif
+#if !defined(CMP_OCCT_VERSION_HEX)
+#error "CMP_OCCT_VERSION_HEX (OCC_VERSION_HEX of the reference OCCT) comes from the build, see compare/CMakeLists.txt"
+#endif
+#if defined(CMP_SIDE_OCCT)
+#include <Standard_Version.hxx>
+static_assert(CMP_OCCT_VERSION_HEX == OCC_VERSION_HEX,
+              "CMP_OCCT_VERSION_HEX differs from the OCCT headers on the include path: reconfigure");
+#endif
+
 #if defined(CMP_SIDE_OCCT)
 #define CMP_SIDE_NS occt_side
 #define CMP_SIDE_INDEX 0
@@ -130,5 +146,12 @@ inline void runOnThisSide(cmp::CaseBody theBody, cmp::In& theIn, cmp::Out& theOu
 
 //! A comparison case of cmp::kDefaultCases calls, bit for bit.
 #define CMP_CASE(theClass, theMember, theFamily) CMP_CASE_TOL(theClass, theMember, theFamily, ::cmp::kDefaultCases, 0)
+
+//! A member not compared against the OCCT this file is compiled for, with the reason the report prints: for a case
+//! that does not compile against that OCCT (a member it lacks or names otherwise), in place of the case, under a
+//! CMP_OCCT_VERSION_HEX guard. The report lists it as left out; it is no coverage failure.
+#define CMP_LEFT_OUT(theClass, theMember, theReason)                                                                   \
+  static const ::cmp::LeftOutRegistrar CMP_CAT(cmpLeftOut_, __LINE__)(CMP_SIDE_INDEX, #theClass, theMember, theReason, \
+                                                                      __FILE__, __LINE__)
 
 #endif

@@ -19,7 +19,8 @@ set(TKML_FUZZ_FLAGS ${TKMATHLITE_FP_FLAGS} -g -fno-omit-frame-pointer -fsanitize
 
 tkmathlite_clone_library(tkml_fuzz_clone_lib OPTIONS ${TKML_FUZZ_FLAGS})
 tkmathlite_two_sided(tkml_fuzz_cases SIDE_MACRO CMP_SIDE SOURCES ${TKML_FUZZ_CASES} INCLUDES ${PROJECT_SOURCE_DIR}/compare
-                     OPTIONS ${TKML_FUZZ_FLAGS} NO_USER_FLAGS)
+                     DEFINITIONS CMP_OCCT_VERSION_HEX=${TKMATHLITE_OCCT_VERSION_HEX} OPTIONS ${TKML_FUZZ_FLAGS}
+                     NO_USER_FLAGS)
 
 add_executable(tkml_fuzz Fuzz_Target.cxx ${PROJECT_SOURCE_DIR}/compare/harness/Compare_Registry.cxx
   $<TARGET_OBJECTS:tkml_fuzz_cases_occt> $<TARGET_OBJECTS:tkml_fuzz_cases_clone>)
