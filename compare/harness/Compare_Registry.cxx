@@ -46,7 +46,6 @@ std::string withoutNanSigns(std::string theText)
   }
   return theText;
 }
-
 } // namespace
 
 std::string describeValues(const std::vector<double>& theValues)
@@ -58,6 +57,7 @@ std::string describeValues(const std::vector<double>& theValues)
   }
   return aText + "]";
 }
+
 std::vector<Scenario>& registry()
 {
   static std::vector<Scenario> aCases;

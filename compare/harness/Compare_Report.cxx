@@ -459,6 +459,12 @@ void printSummary(const report::Run& theRun)
   std::printf("\n");
 }
 
+//! "1 member", "2 members".
+std::string members(std::size_t theCount)
+{
+  return std::to_string(theCount) + (theCount == 1 ? " member" : " members");
+}
+
 void printMismatches(const report::Run& theRun)
 {
   const std::size_t aCount = theRun.mismatchingMembers();
@@ -466,14 +472,14 @@ void printMismatches(const report::Run& theRun)
   {
     return;
   }
-  std::printf("\nmismatches: %zu members; the first %zu differing calls of each, inputs and results in %%a "
-              "(--repro ID re-runs one)\n\n",
-              aCount, report::kShownMismatches);
+  std::printf("\nmismatches: %s; the first %zu differing calls of each, inputs and results in %%a "
+              "(--repro ID re-runs one)\n",
+              members(aCount).c_str(), report::kShownMismatches);
   for (const report::MemberRow& aRow : theRun.rows)
   {
     if (aRow.mismatch())
     {
-      std::printf("DIFFERS: %s\n", report::mismatchBlock(theRun, aRow).c_str());
+      std::printf("\nDIFFERS: %s", report::mismatchBlock(theRun, aRow).c_str());
     }
   }
 }
@@ -493,12 +499,14 @@ void printResult(const report::Run& theRun)
   }
   else if (theRun.expectDifferences)
   {
-    std::printf("\nRESULT: %zu members differ from OCCT %s, reported as data (--expect-differences)\n", aMismatching,
+    std::printf("\nRESULT: %s %s from OCCT %s, reported as data (--expect-differences)\n",
+                members(aMismatching).c_str(), aMismatching == 1 ? "differs" : "differ",
                 theRun.reference.version.c_str());
   }
   else
   {
-    std::printf("\nRESULT: differences found: %zu members differ from OCCT (see above)\n", aMismatching);
+    std::printf("\nRESULT: differences found: %s %s from OCCT (see above)\n", members(aMismatching).c_str(),
+                aMismatching == 1 ? "differs" : "differ");
   }
 }
 
