@@ -272,6 +272,14 @@ def run_on_terminal(program, *args):
 
 
 def test_progress(c, report):
+    try:
+        for descriptor in os.openpty():
+            os.close(descriptor)
+    except OSError as error:
+        c.check("no pseudo-terminal on this machine (%s): the terminal checks are skipped" % error, True)
+        status, _, err = run(report)
+        c.check("stderr not a terminal: no progress line", status == 0 and err == "", repr(err[:200]))
+        return
     start = time.monotonic()
     status, shown = run_on_terminal(report)
     seconds = time.monotonic() - start
