@@ -14,6 +14,7 @@
 #include "Standard_ConstructionError.hxx"
 #include "Standard_OStream.hxx"
 #include "Standard_OutOfRange.hxx"
+#include "Standard_ProgramError.hxx"
 #include "Standard_SStream.hxx"
 
 TKMATHLITE_NS_BEGIN

@@ -118,10 +118,14 @@ Standard_Failure::~Standard_Failure()
 
 void Standard_Failure::Print(Standard_OStream& theStream) const
 {
-  theStream << static_cast<const void*>(this) << " : " << className(*this);
+  // OCCT prints the address of the class's type descriptor (the same for every object of a class); the address
+  // of the class's type_info plays that part here. Whether a message follows is decided by the message this
+  // class stores, and what follows is the virtual GetMessageString (they differ for Standard_OutOfMemory,
+  // which keeps its message in a buffer of its own and so prints none, as OCCT's does).
+  theStream << static_cast<const void*>(&typeid(*this)) << " : " << className(*this);
   if (myMessage != nullptr)
   {
-    theStream << ": " << myMessage;
+    theStream << ": " << GetMessageString();
   }
   theStream << textOf(myStackTrace);
 }

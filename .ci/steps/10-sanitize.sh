@@ -9,7 +9,9 @@ cd "$(dirname "$0")/../.."
 
 # halt_on_error: the first report ends the process (UBSan: with -fno-sanitize-recover=all it does already).
 # detect_leaks: LeakSanitizer at exit; OCCT's libraries leak nothing a test run reaches.
-export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1
+# allocator_may_return_null: a request beyond the address space (Standard::Allocate(1 << 62), a refused
+# posix_memalign alignment) fails with a null pointer, as without ASan, instead of ending the process.
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=print_suppressions=0
 

@@ -10,7 +10,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1
+# allocator_may_return_null: a request beyond the address space (Standard::Allocate(1 << 62), a refused
+# posix_memalign alignment) fails with a null pointer, as without ASan, instead of ending the process.
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 # grep -h '_Raise_if' in OCCT's gp_*.hxx in scope: Standard_OutOfRange, Standard_ConstructionError and

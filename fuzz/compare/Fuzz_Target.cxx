@@ -39,6 +39,12 @@ struct Excluded
 };
 const Excluded kExcluded[] = {
     {"Standard_Failure::Jump() [every_class]", "forks a process per call (OCCT's Jump ends the process)"},
+    // ASan without allocator_may_return_null, and libFuzzer's malloc limit, end the process on these requests
+    {"Standard::Allocate(Standard_Size) [huge]", "sizes beyond the address space: ASan stops the process"},
+    {"Standard::Reallocate(Standard_Address, Standard_Size) [huge]", "sizes beyond the address space"},
+    {"Standard::AllocateAligned(Standard_Size, Standard_Size) [huge]", "sizes beyond the address space"},
+    {"Standard::AllocateAligned(Standard_Size, Standard_Size) [sizes]",
+     "alignments posix_memalign refuses: ASan reports them as errors"},
 };
 
 struct FuzzCase
