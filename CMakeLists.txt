@@ -99,6 +99,7 @@ set_target_properties(TKMathLite PROPERTIES OUTPUT_NAME TKMathLite)
 include(cmake/TKMathLiteInstall.cmake)
 
 include(CTest)
+include(cmake/CommaLocale.cmake) # a ',' decimal locale for the C-locale printing tests, found when first used
 
 if(TKMATHLITE_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(test)

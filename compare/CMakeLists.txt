@@ -10,6 +10,7 @@ include(GoogleTest)
 # only (the case objects of both sides): OCCT's header-inline checks and the clone's disappear alike, the libraries
 # stay as built.
 file(GLOB TKML_CMP_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_compare.cxx)
+tkmathlite_use_comma_locale(Standard_CString_compare.cxx Standard_Character_compare.cxx)
 
 # The clone, namespaced, for this suite only, compiled exactly as the shipped TKMathLite (same options, same
 # link-time optimisation): the bits checked here are the bits users get and the benchmarks time.

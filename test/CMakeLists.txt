@@ -5,6 +5,7 @@ file(GLOB TKMATHLITE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 # NoException_<Class>_test.cxx are built apart (below), each with the range checks compiled out.
 list(FILTER TKMATHLITE_UNIT_TESTS EXCLUDE REGEX "/NoException_[^/]*_test\\.cxx$")
 add_executable(tkml_unit_tests ${TKMATHLITE_UNIT_TESTS})
+tkmathlite_use_comma_locale(Standard_CString_test.cxx Standard_Character_test.cxx)
 target_include_directories(tkml_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tkml_unit_tests PRIVATE ${TKMATHLITE_FP_FLAGS})
 target_link_libraries(tkml_unit_tests PRIVATE TKMathLite::TKMathLite GTest::gtest GTest::gtest_main)
