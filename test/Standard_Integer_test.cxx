@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <type_traits>
 
 namespace
@@ -65,6 +66,40 @@ TEST(Standard_Integer, IntegerHashCodeTakesEveryIntegerType)
   EXPECT_EQ(IntegerHashCode(static_cast<short>(-3), static_cast<short>(0x7fff), 10), (0x7ffd % 10) + 1);
   EXPECT_EQ(IntegerHashCode(static_cast<unsigned char>(200), static_cast<unsigned char>(0xff), 7), 200 % 7 + 1);
   EXPECT_EQ(IntegerHashCode(123456789012345LL, 0x7fffffffffffffffLL, 1000), 345 + 1);
+}
+
+TEST(Standard_Integer, ParityOfNegatives)
+{
+  EXPECT_TRUE(IsOdd(3));
+  EXPECT_FALSE(IsOdd(-3)); // -3 % 2 == -1
+  EXPECT_TRUE(IsEven(-4));
+  EXPECT_FALSE(IsEven(-3));
+  EXPECT_TRUE(IsEven(0));
+}
+
+TEST(Standard_Integer, HashCodeDropsTheSignBit)
+{
+  EXPECT_EQ(6, HashCode(5, 100));
+  EXPECT_EQ((INT_MAX - 4) % 100 + 1, HashCode(-5, 100)); // -5 & INT_MAX == INT_MAX - 4
+  EXPECT_EQ(1, HashCode(INT_MIN, 100));
+  EXPECT_EQ(HashCode(-5, 100), HashCode(static_cast<unsigned int>(-5), 100));
+  EXPECT_EQ(static_cast<int>((0x7fffffffffffffffLL - 4) % 100 + 1), HashCode(-5LL, 100));
+  EXPECT_EQ(66, HashCode(static_cast<Standard_Utf32Char>(65), 100));
+}
+
+TEST(Standard_Integer, OtherHelpers)
+{
+  EXPECT_EQ(7, Abs(-7));
+  EXPECT_EQ(-1, Modulus(-7, 3));
+  EXPECT_EQ(49, Square(-7));
+  EXPECT_EQ(3, Max(3, -4));
+  EXPECT_EQ(-4, Min(3, -4));
+  EXPECT_EQ(INT_MIN, IntegerFirst());
+  EXPECT_EQ(INT_MAX, IntegerLast());
+  EXPECT_EQ(32, IntegerSize());
+  EXPECT_TRUE(IsEqual(3, 3));
+  EXPECT_FALSE(IsEqual(3, -3));
+  EXPECT_TRUE(IsEqual(static_cast<Standard_Utf32Char>(65), static_cast<Standard_Utf32Char>(65)));
 }
 
 } // namespace

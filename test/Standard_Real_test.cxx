@@ -1,7 +1,6 @@
-// Unit tests of the Standard_Real and Standard_Integer helpers: values from first principles,
-// the boundaries of every check, and every exception path.
+// Unit tests of the Standard_Real helpers: values from first principles, the boundaries of every check, and every
+// exception path.
 
-#include <Standard_Integer.hxx>
 #include <Standard_NullValue.hxx>
 #include <Standard_NumericError.hxx>
 #include <Standard_RangeError.hxx>
@@ -392,40 +391,4 @@ TEST(Standard_Real, MachineConstants)
   EXPECT_EQ(64, RealSize());
   EXPECT_EQ(-307, RealFirst10Exp());
   EXPECT_EQ(308, RealLast10Exp());
-}
-
-// ---------------------------------------------------------------- Standard_Integer
-
-TEST(Standard_Integer, ParityOfNegatives)
-{
-  EXPECT_TRUE(IsOdd(3));
-  EXPECT_FALSE(IsOdd(-3)); // -3 % 2 == -1
-  EXPECT_TRUE(IsEven(-4));
-  EXPECT_FALSE(IsEven(-3));
-  EXPECT_TRUE(IsEven(0));
-}
-
-TEST(Standard_Integer, HashCodeDropsTheSignBit)
-{
-  EXPECT_EQ(6, HashCode(5, 100));
-  EXPECT_EQ((INT_MAX - 4) % 100 + 1, HashCode(-5, 100)); // -5 & INT_MAX == INT_MAX - 4
-  EXPECT_EQ(1, HashCode(INT_MIN, 100));
-  EXPECT_EQ(HashCode(-5, 100), HashCode(static_cast<unsigned int>(-5), 100));
-  EXPECT_EQ(static_cast<int>((0x7fffffffffffffffLL - 4) % 100 + 1), HashCode(-5LL, 100));
-  EXPECT_EQ(66, HashCode(static_cast<Standard_Utf32Char>(65), 100));
-}
-
-TEST(Standard_Integer, OtherHelpers)
-{
-  EXPECT_EQ(7, Abs(-7));
-  EXPECT_EQ(-1, Modulus(-7, 3));
-  EXPECT_EQ(49, Square(-7));
-  EXPECT_EQ(3, Max(3, -4));
-  EXPECT_EQ(-4, Min(3, -4));
-  EXPECT_EQ(INT_MIN, IntegerFirst());
-  EXPECT_EQ(INT_MAX, IntegerLast());
-  EXPECT_EQ(32, IntegerSize());
-  EXPECT_TRUE(IsEqual(3, 3));
-  EXPECT_FALSE(IsEqual(3, -3));
-  EXPECT_TRUE(IsEqual(static_cast<Standard_Utf32Char>(65), static_cast<Standard_Utf32Char>(65)));
 }
