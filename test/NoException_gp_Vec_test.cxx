@@ -65,6 +65,7 @@ TEST(NoException_gp_Dir, SetCoordOutsideRangeReplacesZThenNormalizes)
     aD.SetCoord(anIndex, 0.6);
     EXPECT_EQ(aD.X(), 0.0) << "index " << anIndex;
     EXPECT_EQ(aD.Y(), aD.Z()) << "index " << anIndex;
-    EXPECT_NEAR(aD.Y(), std::sqrt(0.5), 1e-15) << "index " << anIndex; // a rounding or two from 1/sqrt(2)
+    // 0.6 over the header's length sqrt(x x + y y + z z) of (0, 0.6, 0.6): a rounding or two from 1/sqrt(2)
+    EXPECT_EQ(aD.Y(), 0.6 / std::sqrt(0.0 * 0.0 + 0.6 * 0.6 + 0.6 * 0.6)) << "index " << anIndex;
   }
 }

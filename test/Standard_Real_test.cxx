@@ -82,9 +82,10 @@ TEST(Standard_Real, ACosApproxIsCloseToAcosInsideTheRange)
   for (int i = -99; i <= 99; ++i)
   {
     const double aX = i / 100.0;
+    // a distance, not bits: the property is how close the fitted polynomial stays to acos
     EXPECT_NEAR(std::acos(aX), ACosApprox(aX), kWorstError) << "x = " << aX;
   }
-  EXPECT_NEAR(std::acos(0.5), ACosApprox(0.5), 1e-3);
+  EXPECT_NEAR(std::acos(0.5), ACosApprox(0.5), 1e-3); // a distance to acos, as above
 }
 
 TEST(Standard_Real, ACosApproxIsMirroredThroughHalfPi)
@@ -355,8 +356,8 @@ TEST(Standard_Real, RealToIntSaturates)
   EXPECT_EQ(INT_MIN, RealToInt(-1e10));
   EXPECT_EQ(-2, RealToInt(-2.9));
   EXPECT_EQ(INT_MAX, RealToInt(2147483647.5)); // within range after truncation
-  EXPECT_FLOAT_EQ(FLT_MAX, RealToShortReal(1e300));
-  EXPECT_FLOAT_EQ(-FLT_MAX, RealToShortReal(-kInf));
+  EXPECT_EQ(FLT_MAX, RealToShortReal(1e300));  // clamped to the largest float, exactly
+  EXPECT_EQ(-FLT_MAX, RealToShortReal(-kInf));
 }
 
 TEST(Standard_Real, MaxAndMinKeepTheFirstOnTiesAndTheSecondWhenUnordered)

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include "TestRotationBits.hxx"
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -18,9 +21,6 @@
 
 namespace
 {
-//! Rotations by pi/2 are built from sin and cos of a rounded angle: a result meant to be 0 or 1 may
-//! be off by a few rounding errors of 1.
-const double kQuarterTurnRoundOff = 4.0 * DBL_EPSILON;
 
 void expectXYZ(const gp_XYZ& theV, double theX, double theY, double theZ)
 {
@@ -29,11 +29,12 @@ void expectXYZ(const gp_XYZ& theV, double theX, double theY, double theZ)
   EXPECT_EQ(theZ, theV.Z());
 }
 
-void expectNear(const gp_XYZ& theV, double theX, double theY, double theZ)
+//! The same bits, the sign of zero included.
+void expectBits(const gp_XYZ& theV, const tkml_test::Triple& theExpected)
 {
-  EXPECT_NEAR(theX, theV.X(), kQuarterTurnRoundOff);
-  EXPECT_NEAR(theY, theV.Y(), kQuarterTurnRoundOff);
-  EXPECT_NEAR(theZ, theV.Z(), kQuarterTurnRoundOff);
+  EXPECT_TRUE(tkml_test::sameBits(theExpected.x, theV.X()));
+  EXPECT_TRUE(tkml_test::sameBits(theExpected.y, theV.Y()));
+  EXPECT_TRUE(tkml_test::sameBits(theExpected.z, theV.Z()));
 }
 } // namespace
 
@@ -135,8 +136,11 @@ TEST(gp_Ax1, RotateScaleTranslateTransform)
   const gp_Ax1 anOZ(gp_Pnt(0., 0., 0.), gp_Dir(0., 0., 1.));
   const gp_Ax1 anA(gp_Pnt(1., 0., 0.), gp_Dir(1., 0., 0.));
   const gp_Ax1 aTurned = anA.Rotated(anOZ, M_PI_2);
-  expectNear(aTurned.Location().XYZ(), 0., 1., 0.);
-  expectNear(aTurned.Direction().XYZ(), 0., 1., 0.);
+  // 1 - cos(pi/2) rounds to 1 - 2^-53, which leaves 2^-53 on the matrix diagonal: (1, 0, 0) goes to (2^-53, 1, 0)
+  const tkml_test::Rotation aQuarter = tkml_test::rotationAbout({0., 0., 0.}, {0., 0., 1.}, M_PI_2);
+  EXPECT_EQ(std::ldexp(1.0, -53), aTurned.Location().X());
+  expectBits(aTurned.Location().XYZ(), tkml_test::rotatedPoint(aQuarter, {1., 0., 0.}));
+  expectBits(aTurned.Direction().XYZ(), tkml_test::rotatedDirection(aQuarter, {1., 0., 0.}));
 
   const gp_Ax1 aScaled = anA.Scaled(gp_Pnt(0., 0., 0.), -2.);
   expectXYZ(aScaled.Location().XYZ(), -2., 0., 0.);

@@ -24,7 +24,8 @@ void expectXYZ(const gp_XYZ& theV, double theX, double theY, double theZ)
 //! The frame is orthonormal and right-handed up to the rounding of a few products.
 void expectRightHanded(const gp_Ax2& theF)
 {
-  // Each direction is a rounded unit vector; their dot and cross products carry a few roundings.
+  // Each direction is a rounded unit vector; their dot and cross products carry a few roundings. A bound, not bits:
+  // this checks a property of whatever frame it is given, and the roundings differ from frame to frame.
   const double kFewRoundings = 8.0 * std::numeric_limits<double>::epsilon();
   const gp_XYZ& aN = theF.Direction().XYZ();
   const gp_XYZ& aX = theF.XDirection().XYZ();

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestRotationBits.hxx"
+
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -205,16 +207,16 @@ TEST(gp_Dir, TransformByForm)
   expectBits(aD.Transformed(aT), 0.0, 0.6, 0.8);
   aT.SetScale(gp_Pnt(), -3.0);
   expectBits(aD.Transformed(aT), -0.0, -0.6, -0.8);
-  // A half turn about X: (y, z) -> (-y, -z) up to sin(pi) = 1.2e-16, then renormalised.
+  // A half turn about X: (y, z) -> (-y, -z) up to sin(pi) = 1.2e-16, then renormalised; the bits from the
+  // rotation's documented steps.
   aT.SetRotation(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI);
-  const gp_Dir aTurned = aD.Transformed(aT);
-  const double kSinPi = std::sin(M_PI); // the residue of the rounded half turn
-  EXPECT_NEAR(-0.6, aTurned.Y(), 4.0 * kSinPi);
-  EXPECT_NEAR(-0.8, aTurned.Z(), 4.0 * kSinPi);
+  const tkml_test::Triple aHalfTurned =
+      tkml_test::rotatedDirection(tkml_test::rotationAbout({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, M_PI), {0.0, 0.6, 0.8});
+  expectBits(aD.Transformed(aT), aHalfTurned.x, aHalfTurned.y, aHalfTurned.z);
   gp_Dir aRotated = aD;
   aRotated.Rotate(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI);
-  EXPECT_NEAR(-0.6, aRotated.Y(), 4.0 * kSinPi);
-  EXPECT_NEAR(-0.8, aD.Rotated(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI).Z(), 4.0 * kSinPi);
+  expectBits(aRotated, aHalfTurned.x, aHalfTurned.y, aHalfTurned.z);
+  expectBits(aD.Rotated(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI), aHalfTurned.x, aHalfTurned.y, aHalfTurned.z);
 }
 
 TEST(gp_Dir, JsonRoundTripAndReaderErrors)

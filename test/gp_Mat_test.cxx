@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestRotationBits.hxx"
+
 #include <cfloat>
 #include <climits>
 #include <cmath>
@@ -18,10 +20,6 @@
 namespace
 {
 const double kInf = std::numeric_limits<double>::infinity();
-
-//! A rotation by an angle that is not a multiple of pi/2 rounds sin and cos: entries meant to be
-//! 0 or +-1 carry a few rounding errors of 1.
-const double kRotationRoundOff = 8.0 * DBL_EPSILON;
 
 std::string hex(const double theValue)
 {
@@ -42,13 +40,37 @@ void expectBits(const gp_Mat& theM, const double (&theExpected)[9])
   }
 }
 
-void expectNear(const gp_Mat& theM, const double (&theExpected)[9], const double theTol)
+//! The nine entries as a row-by-row list.
+void expectBits(const gp_Mat& theM, const tkml_test::Matrix3& theExpected)
+{
+  expectBits(theM,
+             {theExpected.m[0][0], theExpected.m[0][1], theExpected.m[0][2], theExpected.m[1][0], theExpected.m[1][1],
+              theExpected.m[1][2], theExpected.m[2][0], theExpected.m[2][1], theExpected.m[2][2]});
+}
+
+//! Equal values entry by entry, -0 and +0 alike.
+void expectValues(const gp_Mat& theM, const double (&theExpected)[9])
 {
   for (int i = 0; i < 9; ++i)
   {
-    EXPECT_NEAR(theExpected[i], theM.Value(i / 3 + 1, i % 3 + 1), theTol)
+    EXPECT_EQ(theExpected[i], theM.Value(i / 3 + 1, i % 3 + 1))
         << "entry (" << (i / 3 + 1) << ", " << (i % 3 + 1) << ")";
   }
+}
+
+//! The product row by column, each entry summed left to right (gp_Mat::Multiplied).
+tkml_test::Matrix3 product(const gp_Mat& theA, const gp_Mat& theB)
+{
+  tkml_test::Matrix3 aResult;
+  for (int i = 1; i <= 3; ++i)
+  {
+    for (int j = 1; j <= 3; ++j)
+    {
+      aResult.m[i - 1][j - 1] = theA.Value(i, 1) * theB.Value(1, j) + theA.Value(i, 2) * theB.Value(2, j) +
+                                theA.Value(i, 3) * theB.Value(3, j);
+    }
+  }
+  return aResult;
 }
 
 const gp_Mat kSample(2, 0, 1, 1, 3, 0, 0, 1, 4); // det = 2*12 - 0 + 1*1 = 25
@@ -142,13 +164,16 @@ TEST(gp_Mat, RotationAboutZByAQuarterTurn)
 {
   gp_Mat aM;
   aM.SetRotation(gp_XYZ(0, 0, 2), M_PI / 2);
-  expectNear(aM, {0, -1, 0, 1, 0, 0, 0, 0, 1}, kRotationRoundOff);
+  // 1 - cos(pi/2) rounds to 1 - 2^-53: the diagonal keeps 1 - (1 - 2^-53) = 2^-53 where 0 is meant
+  const double aResidue = std::ldexp(1.0, -53);
+  expectBits(aM, {aResidue, -1, 0, 1, aResidue, 0, 0, 0, 1});
+  expectBits(aM, tkml_test::rotationMatrix(0, 0, 2, M_PI / 2));
   // Off-diagonal zeros come out +0: the identity's +0 is added after the sine term.
   EXPECT_FALSE(std::signbit(aM.Value(1, 3)));
   EXPECT_FALSE(std::signbit(aM.Value(3, 1)));
   // Angle 0: exactly the identity.
   aM.SetRotation(gp_XYZ(1, 1, 1), 0.0);
-  expectNear(aM, {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0.0);
+  expectBits(aM, {1, 0, 0, 0, 1, 0, 0, 0, 1});
 }
 
 TEST(gp_Mat, RotationByAThirdTurnPermutesTheAxes)
@@ -156,8 +181,17 @@ TEST(gp_Mat, RotationByAThirdTurnPermutesTheAxes)
   // 2*pi/3 about (1, 1, 1) sends x to y, y to z, z to x.
   gp_Mat aM;
   aM.SetRotation(gp_XYZ(1, 1, 1), 2.0 * M_PI / 3.0);
-  expectNear(aM, {0, 0, 1, 1, 0, 0, 0, 1, 0}, kRotationRoundOff);
-  EXPECT_NEAR(1.0, aM.Determinant(), kRotationRoundOff);
+  // the permutation up to the roundings of 1/sqrt(3), sin and cos, whose bits follow the documented steps
+  const tkml_test::Matrix3 anExpected = tkml_test::rotationMatrix(1, 1, 1, 2.0 * M_PI / 3.0);
+  expectBits(aM, anExpected);
+  EXPECT_LT(std::fabs(anExpected.m[0][2] - 1.0), 8.0 * DBL_EPSILON); // and that is the permutation
+  EXPECT_LT(std::fabs(anExpected.m[0][0]), 8.0 * DBL_EPSILON);
+  // the determinant as the header expands it, along the first row
+  const double(*aE)[3] = anExpected.m;
+  EXPECT_EQ(aE[0][0] * (aE[1][1] * aE[2][2] - aE[2][1] * aE[1][2]) -
+                aE[0][1] * (aE[1][0] * aE[2][2] - aE[2][0] * aE[1][2]) +
+                aE[0][2] * (aE[1][0] * aE[2][1] - aE[2][0] * aE[1][1]),
+            aM.Determinant());
 }
 
 TEST(gp_Mat, RotationWithNullAxisGivesNaNWithoutThrowing)
@@ -185,10 +219,18 @@ TEST(gp_Mat, DeterminantAndSingularity)
 TEST(gp_Mat, InverseTimesMatrixIsIdentity)
 {
   // The adjugate of kSample is an integer matrix; dividing by 25 is exact only where the entry
-  // is a multiple of 25 / 2^k, so compare the product with a small bound.
+  // is a multiple of 25 / 2^k, so the product is the identity up to a few roundings, whose bits are those of
+  // the row-by-column sums.
   const gp_Mat anInv = kSample.Inverted();
   const gp_Mat aProduct = kSample * anInv;
-  expectNear(aProduct, {1, 0, 0, 0, 1, 0, 0, 0, 1}, 4 * DBL_EPSILON);
+  expectBits(aProduct, product(kSample, anInv));
+  for (int i = 1; i <= 3; ++i)
+  {
+    for (int j = 1; j <= 3; ++j)
+    {
+      EXPECT_LE(std::fabs(aProduct.Value(i, j) - (i == j ? 1.0 : 0.0)), 4 * DBL_EPSILON); // and it is the identity
+    }
+  }
   expectBits(kSample.Inverted() * 25.0 / 25.0 * 25.0,
              {12 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, -3 * (1.0 / 25.0) * 25.0, -4 * (1.0 / 25.0) * 25.0,
               8 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, 1 * (1.0 / 25.0) * 25.0, -2 * (1.0 / 25.0) * 25.0,
@@ -272,9 +314,17 @@ TEST(gp_Mat, PowerBySquaring)
   const gp_Mat aShear(1, 1, 0, 0, 1, 0, 0, 0, 1); // S^n has n in entry (1, 2)
   for (int aN = -6; aN <= 6; ++aN)
   {
-    // Values only: the inverse's negated cofactors make some zeros -0 for negative powers.
+    // Bits for n >= 0 (products of non-negative entries: every zero is +0). Values only for n < 0: the inverse's
+    // negated cofactors bring -0s, and which zeros keep their sign depends on the order of the squaring steps.
     const gp_Mat aP = aShear.Powered(aN);
-    expectNear(aP, {1, static_cast<double>(aN), 0, 0, 1, 0, 0, 0, 1}, 0.0);
+    if (aN >= 0)
+    {
+      expectBits(aP, {1, static_cast<double>(aN), 0, 0, 1, 0, 0, 0, 1});
+    }
+    else
+    {
+      expectValues(aP, {1, static_cast<double>(aN), 0, 0, 1, 0, 0, 0, 1});
+    }
   }
   // The inverse itself: a21 = -(m21 m33 - m31 m23) = -(0 - 0) = -0.
   EXPECT_TRUE(std::signbit(aShear.Powered(-1).Value(2, 1)));

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestRotationBits.hxx"
+
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -125,12 +127,13 @@ TEST(gp_Pnt, TransformByForm)
   expectBits(aP.Transformed(aT), 1.0, -5.0, 7.0);
   aT.SetMirror(gp_Pnt(1.0, 0.0, 0.0));
   expectBits(aP.Transformed(aT), 1.0, 2.0, -4.0);
-  // A half turn about the Z axis through (1, 0, 0): exact up to sin(pi) = 1.2e-16 residues.
+  // A half turn about the Z axis through (1, 0, 0): (1, 2, 4) up to sin(pi) = 1.2e-16 residues, whose bits
+  // follow from the rotation's documented steps.
   aT.SetRotation(gp_Ax1(gp_Pnt(1.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), M_PI);
   const gp_Pnt aTurned = aP.Transformed(aT);
-  const double kSinPi = std::sin(M_PI); // the residue of the rounded half turn
-  EXPECT_NEAR(1.0, aTurned.X(), 8.0 * kSinPi);
-  EXPECT_NEAR(2.0, aTurned.Y(), 8.0 * kSinPi);
+  const tkml_test::Triple anExpected = tkml_test::rotatedPoint(
+      tkml_test::rotationAbout({1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, M_PI), {aP.X(), aP.Y(), aP.Z()});
+  expectBits(aTurned, anExpected.x, anExpected.y, anExpected.z);
   EXPECT_EQ(4.0, aTurned.Z());
   gp_Pnt aRotated = aP;
   aRotated.Rotate(gp_Ax1(gp_Pnt(1.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), M_PI);

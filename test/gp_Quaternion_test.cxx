@@ -15,10 +15,12 @@
 namespace
 {
 
-// The half-angle sine and cosine of a rotation are each rounded once; every derived quantity below
-// (matrix entries, products, round trips through the matrix) is a short chain of roundings of
-// values of magnitude <= 1, so a few DBL_EPSILON bound it. Chains that end in atan2 of
-// well-separated arguments get a little more room.
+// Tolerances only where the bits are not known from first principles: an identity that holds in exact arithmetic
+// but not in floating point (q q^-1 = 1, sin^2 + cos^2 = 1), a round trip (matrix, Euler angles) or a bound that
+// says what a value means. The half-angle sine and cosine of a rotation are each rounded once; every derived
+// quantity is a short chain of roundings of values of magnitude <= 1, so a few DBL_EPSILON bound it. Chains that
+// end in atan2 of well-separated arguments get a little more room. Elsewhere the bits are asserted: worked out
+// with the documented steps (spec-quaternion.md) or exact.
 const double kChainTol = 4.0 * DBL_EPSILON;
 const double kEulerTol = 16.0 * DBL_EPSILON;
 
@@ -65,6 +67,56 @@ const double kEulerTol = 16.0 * DBL_EPSILON;
   return nearQuat(theExpected.Negated(), theActual, theTol);
 }
 
+//! The same four components, bit for bit (the sign of zero included; any NaN matches any NaN).
+::testing::AssertionResult sameQuat(const gp_Quaternion& theExpected, const gp_Quaternion& theActual)
+{
+  const double anExpected[4] = {theExpected.X(), theExpected.Y(), theExpected.Z(), theExpected.W()};
+  const double anActual[4] = {theActual.X(), theActual.Y(), theActual.Z(), theActual.W()};
+  for (int aC = 0; aC < 4; ++aC)
+  {
+    const ::testing::AssertionResult aSame = tkml_test::sameBits(anExpected[aC], anActual[aC]);
+    if (!aSame)
+    {
+      return ::testing::AssertionFailure() << "component "
+                                           << "xyzw"[aC] << ": " << aSame.message();
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+//! gp_Quaternion::GetMatrix as documented: s = 2 / |q|^2, then the products and the nine sums.
+gp_Mat documentedMatrix(const gp_Quaternion& theQ)
+{
+  const double x = theQ.X(), y = theQ.Y(), z = theQ.Z(), w = theQ.W();
+  const double s = 2.0 / (x * x + y * y + z * z + w * w);
+  const double x2 = x * s, y2 = y * s, z2 = z * s;
+  const double xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
+  const double wx = w * x2, wy = w * y2, wz = w * z2;
+  return gp_Mat(1.0 - (yy + zz), xy - wz, xz + wy, xy + wz, 1.0 - (xx + zz), yz - wx, xz - wy, yz + wx,
+                1.0 - (xx + yy));
+}
+
+//! gp_Quaternion::Multiply(gp_Vec) as documented: p = v q* in two Hamilton products, then over |q|^2.
+gp_Vec documentedTurn(const gp_Quaternion& theQ, const gp_Vec& theV)
+{
+  const double x = theQ.X(), y = theQ.Y(), z = theQ.Z(), w = theQ.W();
+  const double aPx = theV.X() * w + theV.Z() * y - theV.Y() * z;
+  const double aPy = theV.Y() * w + theV.X() * z - theV.Z() * x;
+  const double aPz = theV.Z() * w + theV.Y() * x - theV.X() * y;
+  const double aPw = theV.X() * x + theV.Y() * y + theV.Z() * z;
+  const double aRx = w * aPx + x * aPw + y * aPz - z * aPy;
+  const double aRy = w * aPy + y * aPw + z * aPx - x * aPz;
+  const double aRz = w * aPz + z * aPw + x * aPy - y * aPx;
+  const double anInverse = 1.0 / (x * x + y * y + z * z + w * w);
+  return gp_Vec(aRx * anInverse, aRy * anInverse, aRz * anInverse);
+}
+
+//! The same three components, bit for bit.
+::testing::AssertionResult sameVec(const gp_Vec& theExpected, const gp_Vec& theActual)
+{
+  return tkml_test::sameCoords(theActual, theExpected.X(), theExpected.Y(), theExpected.Z());
+}
+
 gp_Quaternion aboutAxis(const int theAxis, const double theAngle)
 {
   return gp_Quaternion(gp_Vec(theAxis == 1 ? 1.0 : 0.0, theAxis == 2 ? 1.0 : 0.0, theAxis == 3 ? 1.0 : 0.0), theAngle);
@@ -100,22 +152,27 @@ TEST(gp_QuaternionTest, QuarterTurnAboutXMatrixAndYawPitchRoll)
 {
   gp_Quaternion aQ;
   aQ.SetVectorAndAngle(gp_Vec(1.0, 0.0, 0.0), M_PI_2);
-  EXPECT_TRUE(near(std::sqrt(0.5), aQ.X(), kChainTol));
-  EXPECT_EQ(0.0, aQ.Y());
-  EXPECT_EQ(0.0, aQ.Z());
-  EXPECT_TRUE(near(std::sqrt(0.5), aQ.W(), kChainTol));
+  // (1 sin(pi/4), 0 sin(pi/4), 0 sin(pi/4), cos(pi/4)): both about sqrt(0.5)
+  EXPECT_SAME_BITS(1.0 * std::sin(0.5 * M_PI_2), aQ.X());
+  EXPECT_SAME_BITS(0.0, aQ.Y());
+  EXPECT_SAME_BITS(0.0, aQ.Z());
+  EXPECT_SAME_BITS(std::cos(0.5 * M_PI_2), aQ.W());
 
   const gp_Mat aM = aQ.GetMatrix();
+  const gp_Mat aDocumented = documentedMatrix(aQ);
   const double anExpected[3][3] = {{1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, {0.0, 1.0, 0.0}};
   for (int aRow = 1; aRow <= 3; ++aRow)
   {
     for (int aCol = 1; aCol <= 3; ++aCol)
     {
+      EXPECT_SAME_BITS(aDocumented(aRow, aCol), aM(aRow, aCol)) << "entry (" << aRow << ", " << aCol << ")";
+      // and that is the quarter turn
       EXPECT_TRUE(near(anExpected[aRow - 1][aCol - 1], aM(aRow, aCol), kChainTol))
           << "entry (" << aRow << ", " << aCol << ")";
     }
   }
 
+  // a round trip through atan2: a bound
   double aYaw = 1.0, aPitch = 1.0, aRoll = 1.0;
   aQ.GetEulerAngles(gp_YawPitchRoll, aYaw, aPitch, aRoll);
   EXPECT_TRUE(near(0.0, aYaw, kEulerTol));
@@ -126,14 +183,15 @@ TEST(gp_QuaternionTest, QuarterTurnAboutXMatrixAndYawPitchRoll)
 TEST(gp_QuaternionTest, ProductWithInverseIsIdentity)
 {
   const gp_Quaternion aQ(0.3, -1.7, 2.2, 0.9);
+  // bounds: q q^-1 = 1 holds in exact arithmetic only
   EXPECT_TRUE(nearQuat(gp_Quaternion(), aQ.Multiplied(aQ.Inverted()), kChainTol));
   EXPECT_TRUE(nearQuat(gp_Quaternion(), aQ.Inverted() * aQ, kChainTol));
 
   gp_Quaternion anInv = aQ;
   anInv.Invert();
-  EXPECT_TRUE(nearQuat(aQ.Inverted(), anInv, 0.0));
+  EXPECT_TRUE(sameQuat(aQ.Inverted(), anInv));
 
-  // For a unit quaternion the inverse is the conjugate.
+  // For a unit quaternion the inverse is the conjugate (up to the rounding of the norm: a bound).
   const gp_Quaternion aUnit = aQ.Normalized();
   EXPECT_TRUE(nearQuat(aUnit.Reversed(), aUnit.Inverted(), kChainTol));
 }
@@ -141,57 +199,58 @@ TEST(gp_QuaternionTest, ProductWithInverseIsIdentity)
 TEST(gp_QuaternionTest, HamiltonProductOfBasisUnits)
 {
   const gp_Quaternion anI(1, 0, 0, 0), aJ(0, 1, 0, 0), aK(0, 0, 1, 0);
-  EXPECT_TRUE(nearQuat(aK, anI * aJ, 0.0));
-  EXPECT_TRUE(nearQuat(anI, aJ * aK, 0.0));
-  EXPECT_TRUE(nearQuat(aJ, aK * anI, 0.0));
-  EXPECT_TRUE(nearQuat(aK.Negated(), aJ * anI, 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, 0, -1), anI * anI, 0.0));
+  EXPECT_TRUE(sameQuat(aK, anI * aJ));
+  EXPECT_TRUE(sameQuat(anI, aJ * aK));
+  EXPECT_TRUE(sameQuat(aJ, aK * anI));
+  // -k with +0 zeros: each zero component of the product is a sum of +0 products, not the negation of one
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 0, -1, 0), aJ * anI));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 0, 0, -1), anI * anI));
 
   gp_Quaternion aProd = anI;
   aProd.Multiply(aJ);
-  EXPECT_TRUE(nearQuat(aK, aProd, 0.0));
+  EXPECT_TRUE(sameQuat(aK, aProd));
   aProd = anI;
   aProd *= aJ;
-  EXPECT_TRUE(nearQuat(aK, aProd, 0.0));
+  EXPECT_TRUE(sameQuat(aK, aProd));
 }
 
 TEST(gp_QuaternionTest, ComponentWiseArithmetic)
 {
   const gp_Quaternion aP(1, 2, 3, 4), aQ(0.5, -1, 2, -3);
-  EXPECT_TRUE(nearQuat(gp_Quaternion(1.5, 1, 5, 1), aP.Added(aQ), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(1.5, 1, 5, 1), aP + aQ, 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0.5, 3, 1, 7), aP.Subtracted(aQ), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0.5, 3, 1, 7), aP - aQ, 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(-1, -2, -3, -4), aP.Negated(), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(-1, -2, -3, -4), -aP, 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(-1, -2, -3, 4), aP.Reversed(), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(2, 4, 6, 8), aP.Scaled(2.0), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(2, 4, 6, 8), aP * 2.0, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(1.5, 1, 5, 1), aP.Added(aQ)));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(1.5, 1, 5, 1), aP + aQ));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0.5, 3, 1, 7), aP.Subtracted(aQ)));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0.5, 3, 1, 7), aP - aQ));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(-1, -2, -3, -4), aP.Negated()));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(-1, -2, -3, -4), -aP));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(-1, -2, -3, 4), aP.Reversed()));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(2, 4, 6, 8), aP.Scaled(2.0)));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(2, 4, 6, 8), aP * 2.0));
   EXPECT_EQ(0.5 - 2.0 + 6.0 - 12.0, aP.Dot(aQ));
   EXPECT_EQ(30.0, aP.SquareNorm());
   EXPECT_EQ(std::sqrt(30.0), aP.Norm());
 
   gp_Quaternion aR = aP;
   aR.Add(aQ);
-  EXPECT_TRUE(nearQuat(aP + aQ, aR, 0.0));
+  EXPECT_TRUE(sameQuat(aP + aQ, aR));
   aR = aP;
   aR += aQ;
-  EXPECT_TRUE(nearQuat(aP + aQ, aR, 0.0));
+  EXPECT_TRUE(sameQuat(aP + aQ, aR));
   aR = aP;
   aR.Subtract(aQ);
-  EXPECT_TRUE(nearQuat(aP - aQ, aR, 0.0));
+  EXPECT_TRUE(sameQuat(aP - aQ, aR));
   aR = aP;
   aR -= aQ;
-  EXPECT_TRUE(nearQuat(aP - aQ, aR, 0.0));
+  EXPECT_TRUE(sameQuat(aP - aQ, aR));
   aR = aP;
   aR.Scale(-0.5);
-  EXPECT_TRUE(nearQuat(gp_Quaternion(-0.5, -1, -1.5, -2), aR, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(-0.5, -1, -1.5, -2), aR));
   aR = aP;
   aR *= 3.0;
-  EXPECT_TRUE(nearQuat(gp_Quaternion(3, 6, 9, 12), aR, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(3, 6, 9, 12), aR));
   aR = aP;
   aR.Reverse();
-  EXPECT_TRUE(nearQuat(aP.Reversed(), aR, 0.0));
+  EXPECT_TRUE(sameQuat(aP.Reversed(), aR));
 }
 
 TEST(gp_QuaternionTest, IsEqualIsExactUpToResolution)
@@ -211,11 +270,12 @@ TEST(gp_QuaternionTest, SetVectorAndAngleIsHalfAngleForm)
 {
   const double anAngle = 0.8;
   const gp_Quaternion aQ(gp_Vec(0.0, 3.0, 4.0), anAngle);
-  EXPECT_EQ(0.0, aQ.X());
-  EXPECT_TRUE(near(0.6 * std::sin(0.4), aQ.Y(), kChainTol));
-  EXPECT_TRUE(near(0.8 * std::sin(0.4), aQ.Z(), kChainTol));
-  EXPECT_EQ(std::cos(0.4), aQ.W());
-  EXPECT_TRUE(near(1.0, aQ.Norm(), kChainTol));
+  // the axis over its length 5 is (0, 0.6, 0.8) as rounded from 3/5 and 4/5, times sin(0.4)
+  EXPECT_SAME_BITS(0.0, aQ.X());
+  EXPECT_SAME_BITS(0.6 * std::sin(0.4), aQ.Y());
+  EXPECT_SAME_BITS(0.8 * std::sin(0.4), aQ.Z());
+  EXPECT_SAME_BITS(std::cos(0.4), aQ.W());
+  EXPECT_TRUE(near(1.0, aQ.Norm(), kChainTol)); // sin^2 + cos^2 = 1 up to rounding: a bound
 }
 
 TEST(gp_QuaternionTest, GetVectorAndAngleRecoversAxisAndSign)
@@ -223,16 +283,22 @@ TEST(gp_QuaternionTest, GetVectorAndAngleRecoversAxisAndSign)
   gp_Vec anAxis;
   double anAngle = 0.0;
   gp_Quaternion(gp_Vec(0, 0, 2), 1.25).GetVectorAndAngle(anAxis, anAngle);
-  EXPECT_TRUE(near(0.0, anAxis.X(), 0.0));
-  EXPECT_TRUE(near(1.0, anAxis.Z(), kChainTol));
-  EXPECT_TRUE(near(1.25, anAngle, kEulerTol));
+  // documented: v = sqrt(z z) with z = sin(0.625), axis z k with k = 1 / v, angle 2 atan2(v, cos(0.625))
+  const double aZ = 1.0 * std::sin(0.5 * 1.25);
+  const double aV = std::sqrt(0.0 * 0.0 + 0.0 * 0.0 + aZ * aZ);
+  EXPECT_SAME_BITS(0.0, anAxis.X());
+  EXPECT_SAME_BITS(aZ * (1.0 / aV), anAxis.Z());
+  EXPECT_SAME_BITS(2.0 * std::atan2(aV, std::cos(0.5 * 1.25)), anAngle);
+  EXPECT_TRUE(near(1.25, anAngle, kEulerTol)); // and that is 1.25, up to the round trip
 
   // With w < 0 the angle is taken on the other side: same rotation, axis and angle both flipped.
   const gp_Quaternion aNeg = gp_Quaternion(gp_Vec(0, 0, 1), 1.25).Negated();
   aNeg.GetVectorAndAngle(anAxis, anAngle);
-  EXPECT_TRUE(near(-1.0, anAxis.Z(), kChainTol));
-  EXPECT_TRUE(near(-1.25, anAngle, kEulerTol));
-  EXPECT_TRUE(near(-1.25, aNeg.GetRotationAngle(), kEulerTol));
+  // documented: w < 0, so the angle is 2 atan2(-v, -w) with the negated components
+  EXPECT_SAME_BITS(-aZ * (1.0 / aV), anAxis.Z());
+  EXPECT_SAME_BITS(2.0 * std::atan2(-aV, std::cos(0.5 * 1.25)), anAngle);
+  EXPECT_SAME_BITS(anAngle, aNeg.GetRotationAngle());
+  EXPECT_TRUE(near(-1.25, anAngle, kEulerTol)); // and that is -1.25, up to the round trip
 
   // No vector part: the axis defaults to Z and the angle to 0, without throwing.
   gp_Quaternion(0, 0, 0, 0).GetVectorAndAngle(anAxis, anAngle);
@@ -245,7 +311,8 @@ TEST(gp_QuaternionTest, GetVectorAndAngleRecoversAxisAndSign)
 TEST(gp_QuaternionTest, GetRotationAngleRange)
 {
   EXPECT_EQ(0.0, gp_Quaternion().GetRotationAngle());
-  EXPECT_TRUE(near(M_PI, gp_Quaternion(1, 0, 0, 0).GetRotationAngle(), kEulerTol));
+  EXPECT_SAME_BITS(M_PI, gp_Quaternion(1, 0, 0, 0).GetRotationAngle()); // 2 atan2(1, 0) = 2 (pi/2 rounded), exact
+  // round trips through the rounded axis, sin, cos and atan2: bounds
   EXPECT_TRUE(near(2.0, gp_Quaternion(gp_Vec(1, 1, 1), 2.0).GetRotationAngle(), kEulerTol));
   // Non-unit quaternions give the same angle as their normalized form.
   EXPECT_TRUE(near(2.0, gp_Quaternion(gp_Vec(1, 1, 1), 2.0).Scaled(7.0).GetRotationAngle(), kEulerTol));
@@ -254,36 +321,41 @@ TEST(gp_QuaternionTest, GetRotationAngleRange)
 TEST(gp_QuaternionTest, SetRotationShortestArc)
 {
   const gp_Quaternion aQ(gp_Vec(2, 0, 0), gp_Vec(0, 5, 0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, std::sqrt(0.5), std::sqrt(0.5)), aQ, kChainTol));
+  // documented: (0, 0, 10, 0) normalized is (0, 0, 1, 0) exactly (10 times 0.1 rounds to 1); w + 1 gives
+  // (0, 0, 1, 1), normalized by 1 / sqrt(2), one ulp below sqrt(0.5)
+  const double aK = 1.0 / std::sqrt(2.0);
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0.0 * aK, 0.0 * aK, 1.0 * aK, 1.0 * aK), aQ));
   const gp_Vec aTurned = aQ.Multiply(gp_Vec(1, 0, 0));
-  EXPECT_TRUE(near(0.0, aTurned.X(), kChainTol));
+  EXPECT_TRUE(sameVec(documentedTurn(aQ, gp_Vec(1, 0, 0)), aTurned));
+  EXPECT_TRUE(near(0.0, aTurned.X(), kChainTol)); // and that is (0, 1, 0)
   EXPECT_TRUE(near(1.0, aTurned.Y(), kChainTol));
   EXPECT_TRUE(near(0.0, aTurned.Z(), kChainTol));
 
-  // Equal vectors: no rotation.
-  EXPECT_TRUE(nearQuat(gp_Quaternion(), gp_Quaternion(gp_Vec(1, 2, 3), gp_Vec(1, 2, 3)), kChainTol));
+  // Equal vectors: no rotation; the cross product is exactly 0, (0, 0, 0, 14) normalizes to the identity.
+  EXPECT_TRUE(sameQuat(gp_Quaternion(), gp_Quaternion(gp_Vec(1, 2, 3), gp_Vec(1, 2, 3))));
 }
 
 TEST(gp_QuaternionTest, SetRotationOppositeVectorsPicksAnOrthogonalAxis)
 {
   // |x| >= |z|: the axis is from ^ Z, here -Y.
   const gp_Quaternion aAboutY(gp_Vec(1, 0, 0), gp_Vec(-1, 0, 0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, -1, 0, 0), aAboutY, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, -1, 0, 0), aAboutY));
   // |z| > |x|: the axis is from ^ X, here +Y.
   const gp_Quaternion aAboutY2(gp_Vec(0, 0, 1), gp_Vec(0, 0, -1));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 1, 0, 0), aAboutY2, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 1, -0.0, 0), aAboutY2)); // (0, from.z, -from.y, w): -(+0) is -0
   const gp_Vec aTurned = aAboutY2 * gp_Vec(0, 0, 1);
-  EXPECT_TRUE(near(-1.0, aTurned.Z(), kChainTol));
+  EXPECT_TRUE(sameVec(documentedTurn(aAboutY2, gp_Vec(0, 0, 1)), aTurned));
+  EXPECT_SAME_BITS(-1.0, aTurned.Z());
 
   // With a helper vector the axis is from ^ helper.
   const gp_Quaternion aHelpZ(gp_Vec(1, 0, 0), gp_Vec(-1, 0, 0), gp_Vec(0, 0, 1));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, -1, 0, 0), aHelpZ, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, -1, 0, 0), aHelpZ));
   const gp_Quaternion aHelpY(gp_Vec(1, 0, 0), gp_Vec(-1, 0, 0), gp_Vec(0, 1, 0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, 1, 0), aHelpY, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 0, 1, 0), aHelpY));
   // Not opposite: the helper is ignored.
   gp_Quaternion aIgnored;
   aIgnored.SetRotation(gp_Vec(2, 0, 0), gp_Vec(0, 5, 0), gp_Vec(1, 1, 1));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(gp_Vec(2, 0, 0), gp_Vec(0, 5, 0)), aIgnored, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(gp_Vec(2, 0, 0), gp_Vec(0, 5, 0)), aIgnored));
 }
 
 // Each input is checked to take the intended branch of the matrix conversion before the result is.
@@ -314,6 +386,7 @@ TEST(gp_QuaternionTest, SetMatrixOfGetMatrixEveryBranch)
       ASSERT_TRUE(aM(3, 3) >= aM(1, 1) && aM(3, 3) >= aM(2, 2));
       break;
     }
+    // a round trip through the matrix: a bound
     EXPECT_TRUE(sameRotation(aCases[aCase], gp_Quaternion(aM), kChainTol)) << "case " << aCase;
   }
 }
@@ -321,14 +394,16 @@ TEST(gp_QuaternionTest, SetMatrixOfGetMatrixEveryBranch)
 TEST(gp_QuaternionTest, SetMatrixHalfTurnsAndTiesAreExact)
 {
   // Identity: trace 3, w = 0.5 * 4 / sqrt(4).
-  EXPECT_TRUE(nearQuat(gp_Quaternion(), gp_Quaternion(gp_Mat(1, 0, 0, 0, 1, 0, 0, 0, 1)), 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(), gp_Quaternion(gp_Mat(1, 0, 0, 0, 1, 0, 0, 0, 1))));
   // Half turns about the axes: trace -1, one diagonal entry +1.
-  EXPECT_TRUE(nearQuat(gp_Quaternion(1, 0, 0, 0), gp_Quaternion(gp_Mat(1, 0, 0, 0, -1, 0, 0, 0, -1)), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 1, 0, 0), gp_Quaternion(gp_Mat(-1, 0, 0, 0, 1, 0, 0, 0, -1)), 0.0));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, 1, 0), gp_Quaternion(gp_Mat(-1, 0, 0, 0, -1, 0, 0, 0, 1)), 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(1, 0, 0, 0), gp_Quaternion(gp_Mat(1, 0, 0, 0, -1, 0, 0, 0, -1))));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 1, 0, 0), gp_Quaternion(gp_Mat(-1, 0, 0, 0, 1, 0, 0, 0, -1))));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 0, 1, 0), gp_Quaternion(gp_Mat(-1, 0, 0, 0, -1, 0, 0, 0, 1))));
   // A tie M11 = M22 > M33 (half turn about (1, 1, 0)) goes to the second-entry branch.
   const gp_Quaternion aTie(gp_Mat(0, 1, 0, 1, 0, 0, 0, 0, -1));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(std::sqrt(0.5), std::sqrt(0.5), 0, 0), aTie, kChainTol));
+  // documented: (M12 + M21, 1 + M22 - M11 - M33, M23 + M32, M13 - M31) = (2, 2, 0, 0), times 0.5 / sqrt(2)
+  const double aTieScale = 0.5 / std::sqrt(2.0);
+  EXPECT_TRUE(sameQuat(gp_Quaternion(2.0 * aTieScale, 2.0 * aTieScale, 0.0 * aTieScale, 0.0 * aTieScale), aTie));
   // A three-way tie (-I, no rotation) falls to the last branch; only z is non-zero.
   const gp_Quaternion aMinusI(gp_Mat(-1, 0, 0, 0, -1, 0, 0, 0, -1));
   EXPECT_EQ(0.0, aMinusI.X());
@@ -345,10 +420,12 @@ TEST(gp_QuaternionTest, GetMatrixDividesBySquareNorm)
   {
     for (int aCol = 1; aCol <= 3; ++aCol)
     {
+      // q and 5 q round differently on the way to the matrix: a bound
       EXPECT_TRUE(near(aM(aRow, aCol), aScaled(aRow, aCol), kChainTol));
     }
   }
   // Orthonormal: row 1 . row 2 = 0, |row 3| = 1.
+  // orthonormality holds up to rounding: bounds
   EXPECT_TRUE(near(0.0, aM(1, 1) * aM(2, 1) + aM(1, 2) * aM(2, 2) + aM(1, 3) * aM(2, 3), kChainTol));
   EXPECT_TRUE(near(1.0, aM(3, 1) * aM(3, 1) + aM(3, 2) * aM(3, 2) + aM(3, 3) * aM(3, 3), kChainTol));
 
@@ -362,10 +439,13 @@ TEST(gp_QuaternionTest, MultiplyVectorRotates)
 {
   const gp_Quaternion aQ(gp_Vec(0, 0, 1), M_PI_2);
   const gp_Vec aV = aQ.Multiply(gp_Vec(2, 0, 7));
+  EXPECT_TRUE(sameVec(documentedTurn(aQ, gp_Vec(2, 0, 7)), aV));
+  EXPECT_TRUE(sameVec(documentedTurn(aQ.Scaled(3.0), gp_Vec(2, 0, 7)), aQ.Scaled(3.0) * gp_Vec(2, 0, 7)));
+  // and that is (0, 2, 7): bounds
   EXPECT_TRUE(near(0.0, aV.X(), 2 * kChainTol));
   EXPECT_TRUE(near(2.0, aV.Y(), 2 * kChainTol));
   EXPECT_TRUE(near(7.0, aV.Z(), 8 * kChainTol));
-  // A non-unit quaternion rotates the same: the result is divided by the square norm.
+  // A non-unit quaternion rotates the same: the result is divided by the square norm (up to rounding: bounds).
   const gp_Vec aW = aQ.Scaled(3.0) * gp_Vec(2, 0, 7);
   EXPECT_TRUE(near(aV.Y(), aW.Y(), 2 * kChainTol));
   EXPECT_TRUE(near(aV.Z(), aW.Z(), 8 * kChainTol));
@@ -375,26 +455,34 @@ TEST(gp_QuaternionTest, StabilizeLengthAndNormalize)
 {
   gp_Quaternion aQ(2, -2, 0, 4);
   aQ.StabilizeLength();
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0.25, -0.25, 0, 0.5), aQ, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0.25, -0.25, 0, 0.5), aQ));
 
   gp_Quaternion aZero(0, 0, 0, 0);
   aZero.StabilizeLength();
-  EXPECT_TRUE(nearQuat(gp_Quaternion(), aZero, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(), aZero));
 
   // Squares that overflow give an infinite norm, and scaling by 1 / inf zeroes every component.
   gp_Quaternion aBig(3e200, 0, 4e200, 0);
   aBig.Normalize();
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0, 0, 0), aBig, 0.0));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(0, 0, 0, 0), aBig));
   gp_Quaternion aLarge(3e100, 0, 4e100, 0);
   aLarge.Normalize();
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0.6, 0, 0.8, 0), aLarge, kChainTol));
+  // documented: every component times 1 / sqrt(x x + y y + z z + w w)
+  const double aLargeScale = 1.0 / std::sqrt(3e100 * 3e100 + 0.0 * 0.0 + 4e100 * 4e100 + 0.0 * 0.0);
+  EXPECT_TRUE(
+      sameQuat(gp_Quaternion(3e100 * aLargeScale, 0.0 * aLargeScale, 4e100 * aLargeScale, 0.0 * aLargeScale), aLarge));
 
   // Below gp::Resolution() the length is stabilized first, so tiny and zero inputs survive.
   gp_Quaternion aTiny(0, 3e-310, 0, 4e-310);
   aTiny.Normalize();
-  EXPECT_TRUE(nearQuat(gp_Quaternion(0, 0.6, 0, 0.8), aTiny, kChainTol));
-  EXPECT_TRUE(nearQuat(gp_Quaternion(), gp_Quaternion(0, 0, 0, 0).Normalized(), 0.0));
-  EXPECT_TRUE(near(1.0, gp_Quaternion(1, 2, 3, 4).Normalized().Norm(), kChainTol));
+  // documented: divided by |y| + |w| = 7e-310 first (denormals: 3e-310 / 7e-310 is not 3 / 7), then normalized
+  const double aSum = 0.0 + 3e-310 + 0.0 + 4e-310;
+  const double aY = 3e-310 / aSum, aW = 4e-310 / aSum;
+  const double aTinyScale = 1.0 / std::sqrt(0.0 * 0.0 + aY * aY + 0.0 * 0.0 + aW * aW);
+  EXPECT_TRUE(sameQuat(
+      gp_Quaternion((0.0 / aSum) * aTinyScale, aY * aTinyScale, (0.0 / aSum) * aTinyScale, aW * aTinyScale), aTiny));
+  EXPECT_TRUE(sameQuat(gp_Quaternion(), gp_Quaternion(0, 0, 0, 0).Normalized()));
+  EXPECT_TRUE(near(1.0, gp_Quaternion(1, 2, 3, 4).Normalized().Norm(), kChainTol)); // |q / |q|| = 1 up to rounding
 }
 
 TEST(gp_QuaternionTest, ExceptionPaths)
@@ -470,6 +558,7 @@ TEST_P(gp_QuaternionEulerTest, SetEulerAnglesComposesElementaryRotations)
   const EulerCase& aCase = GetParam();
   gp_Quaternion aQ;
   aQ.SetEulerAngles(aCase.seq, 0.3, 0.4, -0.7);
+  // a product of three rounded rotations against the sequence's own formula: a bound
   EXPECT_TRUE(sameRotation(composeElementary(aCase, 0.3, 0.4, -0.7), aQ, kChainTol));
   EXPECT_TRUE(near(1.0, aQ.Norm(), kChainTol));
 }
@@ -488,6 +577,7 @@ TEST_P(gp_QuaternionEulerTest, RoundTripThroughEulerAngles)
     aQ.SetEulerAngles(aCase.seq, anIn[0], anIn[1], anIn[2]);
     double anA = 0.0, aB = 0.0, aC = 0.0;
     aQ.GetEulerAngles(aCase.seq, anA, aB, aC);
+    // a round trip through atan2: bounds
     EXPECT_TRUE(near(anIn[0], anA, kEulerTol)) << "triple " << aT << ", alpha";
     EXPECT_TRUE(near(anIn[1], aB, kEulerTol)) << "triple " << aT << ", beta";
     EXPECT_TRUE(near(anIn[2], aC, kEulerTol)) << "triple " << aT << ", gamma";
@@ -516,6 +606,7 @@ TEST_P(gp_QuaternionEulerTest, GimbalLockZeroesOneAngleAndKeepsTheRotation)
     {
       EXPECT_EQ(0.0, anA) << "lock " << aL;
     }
+    // a round trip through atan2 at the lock: bounds
     EXPECT_TRUE(near(std::fabs(aLocks[aL]), std::fabs(aB), kEulerTol)) << "lock " << aL;
     gp_Quaternion aBack;
     aBack.SetEulerAngles(aCase.seq, anA, aB, aC);
@@ -528,6 +619,7 @@ TEST_P(gp_QuaternionEulerTest, MatrixRoundTrip)
   const EulerCase& aCase = GetParam();
   gp_Quaternion aQ;
   aQ.SetEulerAngles(aCase.seq, -1.1, 0.7, 2.0);
+  // a round trip through the matrix: a bound
   EXPECT_TRUE(sameRotation(aQ, gp_Quaternion(aQ.GetMatrix()), kChainTol));
 }
 
@@ -543,7 +635,7 @@ TEST(gp_QuaternionTest, AliasesAndValuesOutsideTheEnumeration)
     gp_Quaternion aP, aQ;
     aP.SetEulerAngles(anAliases[anAlias][0], 0.3, 0.4, -0.7);
     aQ.SetEulerAngles(anAliases[anAlias][1], 0.3, 0.4, -0.7);
-    EXPECT_TRUE(nearQuat(aP, aQ, 0.0));
+    EXPECT_TRUE(sameQuat(aP, aQ));
   }
   EXPECT_EQ(0, static_cast<int>(gp_EulerAngles));
   EXPECT_EQ(25, static_cast<int>(gp_Intrinsic_ZYZ));
@@ -559,7 +651,7 @@ TEST(gp_QuaternionTest, AliasesAndValuesOutsideTheEnumeration)
     const gp_EulerSequence aSeq = static_cast<gp_EulerSequence>(anOutside[anO]);
     gp_Quaternion aQ;
     aQ.SetEulerAngles(aSeq, 0.3, 0.4, -0.7);
-    EXPECT_TRUE(nearQuat(aRef, aQ, 0.0)) << "value " << anOutside[anO];
+    EXPECT_TRUE(sameQuat(aRef, aQ)) << "value " << anOutside[anO];
     double anA = 0.0, aB = 0.0, aC = 0.0;
     aRef.GetEulerAngles(aSeq, anA, aB, aC);
     EXPECT_SAME_BITS(aRefA, anA);

@@ -12,6 +12,7 @@
 #include "Standard_ConstructionError.hxx"
 #include "Standard_OutOfRange.hxx"
 
+#include "TestRotationBits.hxx"
 #include "TestUlp.hxx"
 
 #include <cfloat>
@@ -54,6 +55,14 @@ void expectExact(const gp_XYZ& theExpected, const gp_XYZ& theActual)
     EXPECT_EQ(theExpected.Coord(i), theActual.Coord(i))
         << "coordinate " << i << ": " << tkml_test::describe(theExpected.Coord(i), theActual.Coord(i));
   }
+}
+
+//! The bits of each coordinate, the sign of zero included.
+void expectBits(const tkml_test::Triple& theExpected, const gp_XYZ& theActual)
+{
+  EXPECT_TRUE(tkml_test::sameBits(theExpected.x, theActual.X()));
+  EXPECT_TRUE(tkml_test::sameBits(theExpected.y, theActual.Y()));
+  EXPECT_TRUE(tkml_test::sameBits(theExpected.z, theActual.Z()));
 }
 
 void expectClose(const gp_XYZ& theExpected, const gp_XYZ& theActual, const double theTol)
@@ -168,10 +177,12 @@ TEST(gp_Trsf, RotationAboutOffsetAxis)
   gp_Trsf aT;
   aT.SetRotation(gp_Ax1(gp_Pnt(1.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), kPi / 2.0);
   EXPECT_EQ(gp_Rotation, aT.Form());
-  // quarter turn about x = 1, y = 0: (2, 0, 0) -> (1, 1, 0)
-  expectClose(gp_XYZ(1.0, 1.0, 0.0), apply(aT, gp_XYZ(2.0, 0.0, 0.0)), kRoundingTol);
-  // the axis point is fixed
-  expectClose(gp_XYZ(1.0, 0.0, 5.0), apply(aT, gp_XYZ(1.0, 0.0, 5.0)), kRoundingTol);
+  // quarter turn about x = 1, y = 0: (2, 0, 0) -> (1, 1, 0) and the axis point fixed, up to the 2^-53 left on the
+  // matrix diagonal by 1 - cos(pi/2); the bits follow the documented steps
+  const tkml_test::Rotation aQuarter = tkml_test::rotationAbout({1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, kPi / 2.0);
+  expectBits(tkml_test::rotatedPoint(aQuarter, {2.0, 0.0, 0.0}), apply(aT, gp_XYZ(2.0, 0.0, 0.0)));
+  expectBits(tkml_test::rotatedPoint(aQuarter, {1.0, 0.0, 5.0}), apply(aT, gp_XYZ(1.0, 0.0, 5.0)));
+  expectClose(gp_XYZ(1.0, 1.0, 0.0), apply(aT, gp_XYZ(2.0, 0.0, 0.0)), kRoundingTol); // and that is (1, 1, 0)
 }
 
 TEST(gp_Trsf, RotationFromQuaternionAndBack)
@@ -182,6 +193,8 @@ TEST(gp_Trsf, RotationFromQuaternionAndBack)
   aT.SetRotation(aQ);
   EXPECT_EQ(gp_Rotation, aT.Form());
   expectExact(gp_XYZ(0.0, 0.0, 0.0), aT.TranslationPart());
+  // bounds from here on: the quaternion's matrix and the way back (acos, atan2) round in ways no short
+  // derivation gives; the comparison suite holds the bits
   expectClose(gp_XYZ(std::cos(anAngle), std::sin(anAngle), 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)), kRoundingTol);
 
   gp_XYZ anAxis;
@@ -304,9 +317,12 @@ TEST(gp_Trsf, SetValuesExtractsCubeRootScale)
 
   // a negative determinant gives a negative scale and an orthonormal, proper rotation part
   aT.SetValues(0.0, -3.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0, 0.0, -3.0, 0.0);
-  EXPECT_TRUE(tkml_test::withinUlps(-3.0, aT.ScaleFactor(), 1));
+  // determinant -27; pow(27, 1/3) is 3 - 1.8e-16 before rounding, 0.41 ulp below 3, and glibc's pow (error below
+  // 0.52 ulp) gives 3; then 3 (1/3) is 1 - 2^-54, a tie that rounds to 1: every entry of the rotation part is
+  // exact, and so is the image of (1, 0, 0)
+  EXPECT_IDENTICAL_BITS(-3.0, aT.ScaleFactor());
   EXPECT_TRUE(aT.IsNegative());
-  expectClose(gp_XYZ(0.0, 3.0, 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)), 4.0 * kRoundingTol);
+  expectExact(gp_XYZ(0.0, 3.0, 0.0), apply(aT, gp_XYZ(1.0, 0.0, 0.0)));
 }
 
 TEST(gp_Trsf, SetValuesWithNullDeterminantThrowsAndKeepsState)
@@ -360,6 +376,7 @@ TEST(gp_Trsf, InvertUndoesEveryForm)
 
   gp_Trsf aRot;
   aRot.SetRotation(gp_Ax1(gp_Pnt(1.0, 1.0, 0.0), gp_Dir(0.0, 1.0, 0.0)), 0.4);
+  // a bound: a round trip through the rounded sin and cos of 0.4 and the inverse's products has no exact identity
   expectClose(gp_XYZ(3.0, 2.0, 1.0), apply(aRot.Inverted(), apply(aRot, gp_XYZ(3.0, 2.0, 1.0))), 4.0 * kRoundingTol);
 
   gp_Trsf aMirror;
@@ -463,6 +480,7 @@ TEST(gp_Trsf, PowerOfRotationAndMirrors)
   aRot.SetRotation(gp_Ax1(gp_Pnt(1.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), kPi / 2.0);
   const gp_Trsf aFull = aRot.Powered(4);
   EXPECT_EQ(gp_Rotation, aFull.Form());
+  // bounds: the residues of four quarter turns, composed by squaring, have no short derivation
   expectClose(gp_XYZ(3.0, 4.0, 5.0), apply(aFull, gp_XYZ(3.0, 4.0, 5.0)), 16.0 * kRoundingTol);
   const gp_Trsf aHalf = aRot.Powered(2);
   expectClose(gp_XYZ(0.0, 0.0, 0.0), apply(aHalf, gp_XYZ(2.0, 0.0, 0.0)), 16.0 * kRoundingTol);

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestRotationBits.hxx"
+
 #include "TestUlp.hxx"
 
 #include <cfloat>
@@ -200,11 +202,14 @@ TEST(gp_Vec, MirrorThroughAxisAndPlane)
   const gp_Ax2 aPlaneXY(gp_Pnt(0.0, 0.0, 9.0), gp_Dir(0.0, 0.0, 1.0));
   // In-plane line from N ^ (N ^ v) = -(1, 2, 0): the line mirror keeps X and Y and flips Z.
   const gp_Vec aMirrored = gp_Vec(1.0, 2.0, 3.0).Mirrored(aPlaneXY);
-  // sqrt(5) is rounded, so the unit line is off by an ulp: the results are within a few ulps of 2.
-  const double kFewUlpsOfTwo = 4.0 * DBL_EPSILON;
-  EXPECT_NEAR(1.0, aMirrored.X(), kFewUlpsOfTwo);
-  EXPECT_NEAR(2.0, aMirrored.Y(), kFewUlpsOfTwo);
-  EXPECT_NEAR(-3.0, aMirrored.Z(), kFewUlpsOfTwo);
+  // sqrt(5) is rounded, so the unit line (A, B, C) = (-1, -2, 0) / sqrt(5) is off by an ulp: the reflection
+  // formula, evaluated as documented, gives a few ulps off (1, 2, -3).
+  const double aLength = std::sqrt(1.0 + 4.0 + 0.0);
+  const double anA = -1.0 / aLength, aB = -2.0 / aLength, aC = 0.0 / aLength;
+  const double anM1 = 2.0 * anA * aB, anM2 = 2.0 * anA * aC, anM3 = 2.0 * aB * aC;
+  expectBits(aMirrored, (2.0 * anA * anA - 1.0) * 1.0 + anM1 * 2.0 + anM2 * 3.0,
+             anM1 * 1.0 + (2.0 * aB * aB - 1.0) * 2.0 + anM3 * 3.0,
+             anM2 * 1.0 + anM3 * 2.0 + (2.0 * aC * aC - 1.0) * 3.0);
   // Along the normal the cross product vanishes and the vector is simply reversed (+0 becomes -0).
   expectBits(gp_Vec(0.0, 0.0, 2.0).Mirrored(aPlaneXY), -0.0, -0.0, -2.0);
 }
@@ -219,13 +224,14 @@ TEST(gp_Vec, TransformByForm)
   expectBits(aV.Transformed(aT), -1.0, 2.0, -4.0);
   aT.SetScale(gp_Pnt(1.0, 1.0, 1.0), -0.5);
   expectBits(aV.Transformed(aT), -0.5, 1.0, -2.0);
-  // A quarter turn about Z: (x, y) -> (-y, x) up to cos(pi/2) = 6.1e-17 instead of 0.
+  // A quarter turn about Z: (x, y) -> (-y, x), up to the 2^-53 that 1 - (1 - cos(pi/2)) leaves on the matrix
+  // diagonal: (1, -2, 4) goes to (2 + 2^-53 = 2, 1 - 2^-52, 4).
   aT.SetRotation(gp_Ax1(gp_Pnt(0.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), M_PI_2);
   const gp_Vec aTurned = aV.Transformed(aT);
-  const double kCosHalfPi = std::cos(M_PI_2); // the residue of the rounded quarter turn
-  EXPECT_NEAR(2.0, aTurned.X(), 4.0 * kCosHalfPi);
-  EXPECT_NEAR(1.0, aTurned.Y(), 4.0 * kCosHalfPi);
-  expectSame(4.0, aTurned.Z());
+  expectBits(aTurned, 2.0, 1.0 - std::ldexp(1.0, -52), 4.0);
+  const tkml_test::Triple anExpected =
+      tkml_test::rotatedVector(tkml_test::rotationAbout({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, M_PI_2), {1.0, -2.0, 4.0});
+  expectBits(aTurned, anExpected.x, anExpected.y, anExpected.z);
   gp_Vec aRotated = aV;
   aRotated.Rotate(gp_Ax1(gp_Pnt(7.0, 7.0, 7.0), gp_Dir(0.0, 0.0, 1.0)), M_PI_2);
   expectBits(aRotated, aTurned.X(), aTurned.Y(), aTurned.Z());
