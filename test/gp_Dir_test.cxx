@@ -9,10 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "TestUlp.hxx"
+#include "TestRotationBits.hxx"
 
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -22,7 +24,12 @@ namespace
 //! The cosine at which Angle switches from acos to asin (OCCT's literal, about cos(pi/4)).
 const double kSwitchCos = 0.70710678118655;
 
-using tkml_test::hex;
+std::string hex(const double theValue)
+{
+  char aBuffer[64];
+  std::snprintf(aBuffer, sizeof(aBuffer), "%a", theValue);
+  return aBuffer;
+}
 
 //! Exact bit equality of the three coordinates (-0 differs from +0), with hex in the message.
 void expectBits(const gp_Dir& theD, const double theX, const double theY, const double theZ)
@@ -31,14 +38,14 @@ void expectBits(const gp_Dir& theD, const double theX, const double theY, const 
   for (int i = 0; i < 3; ++i)
   {
     const double aGot = theD.Coord(i + 1);
-    EXPECT_TRUE(tkml_test::bits(aGot) == tkml_test::bits(anExpected[i]))
+    EXPECT_TRUE(std::memcmp(&aGot, &anExpected[i], sizeof(double)) == 0)
         << "coordinate " << (i + 1) << ": expected " << hex(anExpected[i]) << ", got " << hex(aGot);
   }
 }
 
 void expectSame(const double theExpected, const double theGot)
 {
-  EXPECT_TRUE(tkml_test::bits(theExpected) == tkml_test::bits(theGot))
+  EXPECT_TRUE(std::memcmp(&theExpected, &theGot, sizeof(double)) == 0)
       << "expected " << hex(theExpected) << ", got " << hex(theGot);
 }
 
@@ -200,16 +207,16 @@ TEST(gp_Dir, TransformByForm)
   expectBits(aD.Transformed(aT), 0.0, 0.6, 0.8);
   aT.SetScale(gp_Pnt(), -3.0);
   expectBits(aD.Transformed(aT), -0.0, -0.6, -0.8);
-  // A half turn about X: (y, z) -> (-y, -z) up to sin(pi) = 1.2e-16, then renormalised.
+  // A half turn about X: (y, z) -> (-y, -z) up to sin(pi) = 1.2e-16, then renormalised; the bits from the
+  // rotation's documented steps.
   aT.SetRotation(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI);
-  const gp_Dir aTurned = aD.Transformed(aT);
-  const double kSinPi = std::sin(M_PI); // the residue of the rounded half turn
-  EXPECT_NEAR(-0.6, aTurned.Y(), 4.0 * kSinPi);
-  EXPECT_NEAR(-0.8, aTurned.Z(), 4.0 * kSinPi);
+  const tkml_test::Triple aHalfTurned =
+      tkml_test::rotatedDirection(tkml_test::rotationAbout({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, M_PI), {0.0, 0.6, 0.8});
+  expectBits(aD.Transformed(aT), aHalfTurned.x, aHalfTurned.y, aHalfTurned.z);
   gp_Dir aRotated = aD;
   aRotated.Rotate(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI);
-  EXPECT_NEAR(-0.6, aRotated.Y(), 4.0 * kSinPi);
-  EXPECT_NEAR(-0.8, aD.Rotated(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI).Z(), 4.0 * kSinPi);
+  expectBits(aRotated, aHalfTurned.x, aHalfTurned.y, aHalfTurned.z);
+  expectBits(aD.Rotated(gp_Ax1(gp_Pnt(), gp_Dir(1.0, 0.0, 0.0)), M_PI), aHalfTurned.x, aHalfTurned.y, aHalfTurned.z);
 }
 
 TEST(gp_Dir, JsonRoundTripAndReaderErrors)
