@@ -1,6 +1,6 @@
-// TKMath-lite unit tests: the exact bits of a rotation, worked out with the documented steps (spec-vectors.md,
-// spec-trsf.md; every operation rounded on its own, the tests are built with -ffp-contract=off), so that a test of
-// a rotated point, vector or direction can assert its bits instead of a tolerance.
+// TKMath-lite unit tests: the exact bits of a rotation, worked out step by step as gp_Mat::SetRotation, gp_Trsf
+// and gp_XYZ::Multiply compute them (every operation rounded on its own: the tests are built with
+// -ffp-contract=off), so that a test of a rotated point, vector or direction can assert its bits.
 #ifndef TKMathLite_TestRotationBits_hxx
 #define TKMathLite_TestRotationBits_hxx
 

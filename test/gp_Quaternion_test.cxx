@@ -20,7 +20,7 @@ namespace
 // says what a value means. The half-angle sine and cosine of a rotation are each rounded once; every derived
 // quantity is a short chain of roundings of values of magnitude <= 1, so a few DBL_EPSILON bound it. Chains that
 // end in atan2 of well-separated arguments get a little more room. Elsewhere the bits are asserted: worked out
-// with the documented steps (spec-quaternion.md) or exact.
+// step by step as the member computes them, or exact.
 const double kChainTol = 4.0 * DBL_EPSILON;
 const double kEulerTol = 16.0 * DBL_EPSILON;
 
