@@ -5,8 +5,9 @@
 #
 # Each point configures the project with one compiler and one set of flags, builds the library with its own
 # CMake and the comparison cases (the user-side code) with the same compiler and the point's user flags, runs
-# tkml_compare_report, and requires every call bit-identical with 0 outcome mismatches. --reuse takes the
-# report of an existing build instead of building that point again (CI reuses the main build for gcc-release).
+# tkml_compare_report, and requires every call bit-identical with 0 outcome mismatches, except in the members
+# compare/tools/matrix_known.txt lists for that point with the reason (OCCT's own undefined behaviour). --reuse
+# takes the report of an existing build instead of building that point again (CI reuses the main build).
 # --table writes the "Verified builds" table (markdown) that README.md shows. Exit status: 0 when every point
 # passed, 1 otherwise.
 set -euo pipefail
@@ -72,14 +73,17 @@ while IFS='|' read -r name cxx type cxxflags userflags userstd userlto what; do
     built="built"
   fi
   status=0
-  "$dir/compare/tkml_compare_report" --summary > "$work/$name.report.txt" 2>&1 || status=$?
-  total=$(grep -m1 '^total:' "$work/$name.report.txt" || echo "no total line")
-  if [ "$status" -eq 0 ]; then
-    result="100 % bit-identical, 0 outcome mismatches"
-  else
+  "$dir/compare/tkml_compare_report" --json --expect-differences --no-progress > "$work/$name.report.json" \
+    2> "$work/$name.report.err" || status=$?
+  verdict=$(python3 compare/tools/matrix_verdict.py "$name" "$work/$name.report.json" compare/tools/matrix_known.txt \
+            2>&1) || status=1
+  total=$(sed -n 1p <<< "$verdict")
+  result=$(sed -n 2p <<< "$verdict")
+  if [ "$status" -ne 0 ]; then
     result="FAILED"
     failed="$failed $name"
-    grep -E 'DIFFERS|not covered|unknown member' "$work/$name.report.txt" | head -20 >&2 || true
+    sed -n '3,40p' <<< "$verdict" >&2
+    tail -5 "$work/$name.report.err" >&2 || true
   fi
   echo "$name ($built, $(( $(date +%s) - start )) s): $total -> $result"
   printf '%s\t%s\t%s\t%s\n' "$name" "$what" "$version" "$result" >> "$results"
