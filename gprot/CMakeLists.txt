@@ -4,8 +4,16 @@ if(NOT TKMATHLITE_BUILD_GPROT)
   return()
 endif()
 
-add_executable(gprot gprot.cxx GprotRotation.cxx GprotFormat.cxx)
-target_link_libraries(gprot PRIVATE TKMathLite::TKMathLite)
+# Everything but the command line, in a library of its own (Gprot*.cxx; the fuzz target fuzz/gprot/ builds
+# the same files with its sanitizers): forms and conversions, number formatting, quoting, records, batch.
+file(GLOB GPROT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Gprot*.cxx)
+add_library(gprot_core STATIC ${GPROT_CORE_SOURCES})
+target_include_directories(gprot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gprot_core PUBLIC TKMathLite::TKMathLite)
+target_compile_options(gprot_core PRIVATE ${TKMATHLITE_FP_FLAGS} -Wall -Wextra)
+
+add_executable(gprot gprot.cxx)
+target_link_libraries(gprot PRIVATE gprot_core)
 target_compile_options(gprot PRIVATE ${TKMATHLITE_FP_FLAGS} -Wall -Wextra)
 target_compile_definitions(gprot PRIVATE GPROT_VERSION="${PROJECT_VERSION}")
 

@@ -81,6 +81,29 @@ bool checkRotationMatrix(const double* theM, double theTolerance, InputError& th
   return true;
 }
 
+void addForm(std::vector<Form>& theForms, const Form& theForm)
+{
+  for (const Form& anExisting : theForms)
+  {
+    if (anExisting.kind == theForm.kind && (theForm.kind != Kind::Euler || anExisting.sequence == theForm.sequence))
+    {
+      return; // asked twice: printed once
+    }
+  }
+  theForms.push_back(theForm);
+}
+
+void addAllEuler(std::vector<Form>& theForms)
+{
+  for (int anIndex = 0; anIndex < kSequenceCount; ++anIndex)
+  {
+    Form aForm;
+    aForm.kind = Kind::Euler;
+    aForm.sequence = static_cast<gp_EulerSequence>(anIndex);
+    addForm(theForms, aForm);
+  }
+}
+
 } // namespace
 
 const char* sequenceName(gp_EulerSequence theSequence)
@@ -143,6 +166,52 @@ bool parseForm(const std::string& theText, Form& theForm, std::string& theError)
   theError = "unknown rotation form \"" + theText +
              "\" (expected quat, quat-wxyz, matrix, axis-angle or euler:<sequence>; gprot --list-sequences)";
   return false;
+}
+
+bool parseFormList(const std::string& theList, std::vector<Form>& theForms, std::string& theError)
+{
+  std::size_t aStart = 0;
+  while (aStart <= theList.size())
+  {
+    std::size_t anEnd = theList.find(',', aStart);
+    if (anEnd == std::string::npos)
+    {
+      anEnd = theList.size();
+    }
+    const std::string anItem = theList.substr(aStart, anEnd - aStart);
+    const std::string aLower = lowered(anItem);
+    if (aLower == "all")
+    {
+      Form aForm;
+      aForm.kind = Kind::Quat;
+      addForm(theForms, aForm);
+      aForm.kind = Kind::Matrix;
+      addForm(theForms, aForm);
+      aForm.kind = Kind::AxisAngle;
+      addForm(theForms, aForm);
+      addAllEuler(theForms);
+    }
+    else if (aLower == "euler:all" || aLower == "euler")
+    {
+      addAllEuler(theForms);
+    }
+    else if (anItem.empty())
+    {
+      theError = "empty item in \"" + theList + "\"";
+      return false;
+    }
+    else
+    {
+      Form aForm;
+      if (!parseForm(anItem, aForm, theError))
+      {
+        return false;
+      }
+      addForm(theForms, aForm);
+    }
+    aStart = anEnd + 1;
+  }
+  return true;
 }
 
 std::string formName(const Form& theForm)

@@ -8,6 +8,7 @@
 #include <gp_Quaternion.hxx>
 
 #include <string>
+#include <vector>
 
 namespace gprot
 {
@@ -44,6 +45,11 @@ bool parseSequence(const std::string& theName, gp_EulerSequence& theSequence);
 //! Reads a form: "quat", "quat-wxyz", "matrix", "axis-angle", "euler:<sequence>" or a bare sequence
 //! name. False when unknown (theError says why).
 bool parseForm(const std::string& theText, Form& theForm, std::string& theError);
+
+//! Adds the forms of a --to list to theForms, each once, in order: comma-separated form names, "all"
+//! (quat, matrix, axis-angle and the 26 sequences) and "euler:all" or "euler" (the 26 sequences). False,
+//! with theError, at an empty or unknown item.
+bool parseFormList(const std::string& theList, std::vector<Form>& theForms, std::string& theError);
 
 //! The form's name as gprot prints it ("quat", "euler:gp_YawPitchRoll", ...).
 std::string formName(const Form& theForm);

@@ -1,0 +1,189 @@
+// gprot: reading a record's numbers, converting it, and the message for a refused one.
+#include "GprotRecord.hxx"
+
+#include <Standard_Failure.hxx>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace gprot
+{
+
+namespace
+{
+
+//! The token quoted in a message (at most 40 characters of it).
+std::string quoted(const char* theBegin, const char* theEnd)
+{
+  return "\"" + std::string(theBegin, std::min<std::size_t>(static_cast<std::size_t>(theEnd - theBegin), 40)) + "\"";
+}
+
+} // namespace
+
+bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std::string& theError)
+{
+  const char* aCursor = theBegin;
+  bool isNegative = false;
+  if (aCursor < theEnd && (*aCursor == '+' || *aCursor == '-'))
+  {
+    isNegative = *aCursor == '-';
+    ++aCursor;
+  }
+  std::chars_format aFormat = std::chars_format::general;
+  if (theEnd - aCursor > 2 && aCursor[0] == '0' && (aCursor[1] == 'x' || aCursor[1] == 'X'))
+  {
+    aFormat = std::chars_format::hex;
+    aCursor += 2;
+  }
+  if (aCursor == theEnd || *aCursor == '+' || *aCursor == '-')
+  {
+    theError = quoted(theBegin, theEnd) + " is not a number";
+    return false;
+  }
+  double aValue = 0.0;
+  const std::from_chars_result aResult = std::from_chars(aCursor, theEnd, aValue, aFormat);
+  if (aResult.ec == std::errc::result_out_of_range)
+  {
+    theError = quoted(theBegin, theEnd) + " is out of the range of a double";
+    return false;
+  }
+  if (aResult.ec != std::errc() || aResult.ptr != theEnd)
+  {
+    theError = quoted(theBegin, theEnd) + " is not a number";
+    return false;
+  }
+  if (!std::isfinite(aValue))
+  {
+    theError = quoted(theBegin, theEnd) + " is not a finite number";
+    return false;
+  }
+  theValue = isNegative ? -aValue : aValue;
+  return true;
+}
+
+RecordStatus convertRecord(const char* theBegin, const char* theEnd, const Conversion& theConversion, Record& theRecord,
+                           InputError& theError)
+{
+  const Form& aForm = theConversion.from;
+  const int aNeeded = fieldCount(aForm.kind);
+  double aValues[kMaxFields];
+  int aCount = 0;
+  const char* aCursor = theBegin;
+  if (const void* aHash = std::memchr(theBegin, '#', static_cast<std::size_t>(theEnd - theBegin)))
+  {
+    theEnd = static_cast<const char*>(aHash);
+  }
+  for (;;)
+  {
+    while (aCursor < theEnd && isSeparator(*aCursor))
+    {
+      ++aCursor;
+    }
+    if (aCursor == theEnd)
+    {
+      break;
+    }
+    const char* aTokenEnd = aCursor;
+    while (aTokenEnd < theEnd && !isSeparator(*aTokenEnd))
+    {
+      ++aTokenEnd;
+    }
+    if (aCount == aNeeded)
+    {
+      theError.firstField = theError.lastField = 0;
+      theError.message = "more than " + std::to_string(aNeeded) + " numbers for " + formName(aForm) + " (";
+      for (int aField = 0; aField < aNeeded; ++aField)
+      {
+        theError.message += fieldName(aForm.kind, aField);
+        theError.message += aField + 1 < aNeeded ? " " : ")";
+      }
+      return RecordStatus::Bad;
+    }
+    std::string aMessage;
+    if (!parseNumber(aCursor, aTokenEnd, aValues[aCount], aMessage))
+    {
+      theError.firstField = theError.lastField = aCount + 1;
+      theError.message = aMessage;
+      return RecordStatus::Bad;
+    }
+    ++aCount;
+    aCursor = aTokenEnd;
+  }
+  if (aCount == 0)
+  {
+    return RecordStatus::Blank;
+  }
+  if (aCount < aNeeded)
+  {
+    theError.firstField = theError.lastField = 0;
+    theError.message = formName(aForm) + " needs " + std::to_string(aNeeded) + " numbers (";
+    for (int aField = 0; aField < aNeeded; ++aField)
+    {
+      theError.message += fieldName(aForm.kind, aField);
+      theError.message += aField + 1 < aNeeded ? " " : ")";
+    }
+    theError.message += ", found " + std::to_string(aCount);
+    return RecordStatus::Bad;
+  }
+
+  gp_Quaternion aRotation;
+  if (!toQuaternion(aForm, aValues, theConversion.input, aRotation, theError))
+  {
+    return RecordStatus::Bad;
+  }
+  try
+  {
+    double* anOut = theRecord.values;
+    for (const Form& anOutForm : theConversion.output.forms)
+    {
+      fromQuaternion(aRotation, anOutForm, theConversion.output.degrees, anOut);
+      anOut += fieldCount(anOutForm.kind);
+    }
+  }
+  catch (const Standard_Failure& aFailure)
+  {
+    theError.firstField = theError.lastField = 0;
+    theError.message = std::string("the library refused the conversion: ") + aFailure.GetMessageString();
+    return RecordStatus::Bad;
+  }
+  const int aTotal = valueCount(theConversion.output);
+  for (int anIndex = 0; anIndex < aTotal; ++anIndex)
+  {
+    if (!std::isfinite(theRecord.values[anIndex]))
+    {
+      theError.firstField = theError.lastField = 0;
+      theError.message = "the conversion gives a value that is not finite (input magnitudes out of range)";
+      return RecordStatus::Bad;
+    }
+  }
+  return RecordStatus::Ok;
+}
+
+std::string errorMessage(long long theLine, const Form& theForm, const InputError& theError)
+{
+  std::string aText = "gprot: ";
+  aText += theLine > 0 ? "line " + std::to_string(theLine) : std::string("command line");
+  if (theError.firstField > 0)
+  {
+    if (theError.firstField == theError.lastField)
+    {
+      aText += ", field " + std::to_string(theError.firstField) + " (" +
+               fieldName(theForm.kind, theError.firstField - 1) + ")";
+    }
+    else
+    {
+      aText += ", fields " + std::to_string(theError.firstField) + "-" + std::to_string(theError.lastField) + " (";
+      for (int aField = theError.firstField; aField <= theError.lastField; ++aField)
+      {
+        aText += fieldName(theForm.kind, aField - 1);
+        aText += aField < theError.lastField ? " " : ")";
+      }
+    }
+  }
+  aText += ": " + theError.message + "\n";
+  return aText;
+}
+
+} // namespace gprot
