@@ -1,26 +1,16 @@
 // gprot: reading a record's numbers, converting it, and the message for a refused one.
 #include "GprotRecord.hxx"
 
+#include "GprotQuote.hxx"
+
 #include <Standard_Failure.hxx>
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
 namespace gprot
 {
-
-namespace
-{
-
-//! The token quoted in a message (at most 40 characters of it).
-std::string quoted(const char* theBegin, const char* theEnd)
-{
-  return "\"" + std::string(theBegin, std::min<std::size_t>(static_cast<std::size_t>(theEnd - theBegin), 40)) + "\"";
-}
-
-} // namespace
 
 bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std::string& theError)
 {
@@ -39,24 +29,24 @@ bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std
   }
   if (aCursor == theEnd || *aCursor == '+' || *aCursor == '-')
   {
-    theError = quoted(theBegin, theEnd) + " is not a number";
+    theError = quoteField(theBegin, theEnd) + " is not a number";
     return false;
   }
   double aValue = 0.0;
   const std::from_chars_result aResult = std::from_chars(aCursor, theEnd, aValue, aFormat);
   if (aResult.ec == std::errc::result_out_of_range)
   {
-    theError = quoted(theBegin, theEnd) + " is out of the range of a double";
+    theError = quoteField(theBegin, theEnd) + " is out of the range of a double";
     return false;
   }
   if (aResult.ec != std::errc() || aResult.ptr != theEnd)
   {
-    theError = quoted(theBegin, theEnd) + " is not a number";
+    theError = quoteField(theBegin, theEnd) + " is not a number";
     return false;
   }
   if (!std::isfinite(aValue))
   {
-    theError = quoted(theBegin, theEnd) + " is not a finite number";
+    theError = quoteField(theBegin, theEnd) + " is not a finite number";
     return false;
   }
   theValue = isNegative ? -aValue : aValue;

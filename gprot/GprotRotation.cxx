@@ -1,6 +1,8 @@
 // gprot: rotation forms and the conversions through gp_Quaternion.
 #include "GprotRotation.hxx"
 
+#include "GprotQuote.hxx"
+
 #include <Standard_Failure.hxx>
 #include <gp_Mat.hxx>
 #include <gp_Vec.hxx>
@@ -163,8 +165,8 @@ bool parseForm(const std::string& theText, Form& theForm, std::string& theError)
     theForm.kind = Kind::Euler;
     return true;
   }
-  theError = "unknown rotation form \"" + theText +
-             "\" (expected quat, quat-wxyz, matrix, axis-angle or euler:<sequence>; gprot --list-sequences)";
+  theError = "unknown rotation form " + quoteField(theText) +
+             " (expected quat, quat-wxyz, matrix, axis-angle or euler:<sequence>; gprot --list-sequences)";
   return false;
 }
 
@@ -197,7 +199,7 @@ bool parseFormList(const std::string& theList, std::vector<Form>& theForms, std:
     }
     else if (anItem.empty())
     {
-      theError = "empty item in \"" + theList + "\"";
+      theError = "empty item in " + quoteField(theList);
       return false;
     }
     else

@@ -3,6 +3,7 @@
 // One rotation from the command line, or one per line from standard input, streamed in constant memory.
 #include "GprotBatch.hxx"
 #include "GprotFormat.hxx"
+#include "GprotQuote.hxx"
 #include "GprotRecord.hxx"
 #include "GprotRotation.hxx"
 
@@ -63,8 +64,9 @@ const char* const kUsage =
     "\n"
     "Numbers are separated by blanks or commas and may be decimal or %a hexadecimal; in batch\n"
     "input, '#' starts a comment and blank lines are skipped. A bad value is reported on stderr\n"
-    "with its line and field, and no partial line is written. Exit status: 0 ok, 1 bad input,\n"
-    "2 bad command line, 3 I/O error.\n"
+    "with its line and field (quoted in printable ASCII, other bytes as \\xNN, at most 40 of\n"
+    "them), and no partial line is written. Exit status: 0 ok, 1 bad input, 2 bad command line,\n"
+    "3 I/O error.\n"
     "\n"
     "Examples:\n"
     "  gprot --from axis-angle 1 0 0 90 --deg --to matrix,euler:gp_YawPitchRoll\n"
@@ -161,7 +163,7 @@ Options parseCommandLine(int theArgc, char** theArgv)
       const std::string aName = aNextValue();
       if (aName == "all" || aName == "euler:all")
       {
-        usageError("--from: \"" + aName + "\" is an output list, not one input form");
+        usageError("--from: " + quoteField(aName) + " is an output list, not one input form");
       }
       if (!parseForm(aName, anOptions.conversion.from, anError))
       {
@@ -192,7 +194,7 @@ Options parseCommandLine(int theArgc, char** theArgv)
       const long aDigits = std::strtol(aText.c_str(), &anEnd, 10);
       if (aText.empty() || *anEnd != '\0' || aDigits < 1 || aDigits > 17)
       {
-        usageError("--digits: \"" + aText + "\" is not a whole number from 1 to 17");
+        usageError("--digits: " + quoteField(aText) + " is not a whole number from 1 to 17");
       }
       anOptions.conversion.output.style.notation = NumberStyle::Notation::Digits;
       anOptions.conversion.output.style.digits = static_cast<int>(aDigits);
@@ -216,7 +218,7 @@ Options parseCommandLine(int theArgc, char** theArgv)
       const double aTol = std::strtod(aText.c_str(), &anEnd);
       if (aText.empty() || *anEnd != '\0' || !(aTol >= 0.0) || !std::isfinite(aTol))
       {
-        usageError("--tol: \"" + aText + "\" is not a finite number >= 0");
+        usageError("--tol: " + quoteField(aText) + " is not a finite number >= 0");
       }
       anOptions.conversion.input.orthoTolerance = aTol;
     }
@@ -234,7 +236,7 @@ Options parseCommandLine(int theArgc, char** theArgv)
     }
     else
     {
-      usageError("unknown option " + anArg);
+      usageError("unknown option " + escapeField(anArg));
     }
   }
   if (!anOptions.hasFrom)

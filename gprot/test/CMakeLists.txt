@@ -1,5 +1,5 @@
-# End-to-end tests of gprot: OCCT's bits (when OpenCASCADE is found), the seed example, bad input,
-# a batch of a million lines in constant memory, and the documentation.
+# End-to-end tests of gprot: OCCT's bits (when OpenCASCADE is found), the seed example, bad input, the
+# escaping of input quoted in messages, a batch of a million lines in constant memory, and the documentation.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(STATUS "gprot: python3 not found, end-to-end tests skipped")
@@ -28,6 +28,8 @@ add_test(NAME gprot.seed_example
   COMMAND Python3::Interpreter ${GPROT_TEST_DIR}/run_seed.py $<TARGET_FILE:gprot> ${GPROT_TEST_DIR}/seed_example.expected)
 add_test(NAME gprot.bad_input
   COMMAND Python3::Interpreter ${GPROT_TEST_DIR}/run_bad_input.py $<TARGET_FILE:gprot>)
+add_test(NAME gprot.messages_escape_input
+  COMMAND Python3::Interpreter ${GPROT_TEST_DIR}/run_escaping.py $<TARGET_FILE:gprot>)
 # Peak RSS bounds in KiB: gprot needs about 4 MiB; ASan's shadow memory and quarantine need far more.
 if(TKMATHLITE_SANITIZE)
   set(GPROT_RSS_BOUNDS 1048576 65536)
