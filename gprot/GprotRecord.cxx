@@ -12,6 +12,25 @@
 namespace gprot
 {
 
+namespace
+{
+
+//! Whether the binary exponent of a hexadecimal number has two signs ("1p+-1"): libstdc++ 12's from_chars
+//! reads "0x1p+-1" as 0x1p-1, where the grammar (C's strtod, C++'s from_chars) has no number.
+bool hasTwoExponentSigns(const char* theBegin, const char* theEnd)
+{
+  for (const char* aChar = theBegin; aChar < theEnd; ++aChar)
+  {
+    if (*aChar == 'p' || *aChar == 'P')
+    {
+      return theEnd - aChar > 2 && (aChar[1] == '+' || aChar[1] == '-') && (aChar[2] == '+' || aChar[2] == '-');
+    }
+  }
+  return false;
+}
+
+} // namespace
+
 bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std::string& theError)
 {
   const char* aCursor = theBegin;
@@ -27,14 +46,15 @@ bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std
     aFormat = std::chars_format::hex;
     aCursor += 2;
   }
-  if (aCursor == theEnd || *aCursor == '+' || *aCursor == '-')
+  if (aCursor == theEnd || *aCursor == '+' || *aCursor == '-' ||
+      (aFormat == std::chars_format::hex && hasTwoExponentSigns(aCursor, theEnd)))
   {
     theError = quoteField(theBegin, theEnd) + " is not a number";
     return false;
   }
   double aValue = 0.0;
   const std::from_chars_result aResult = std::from_chars(aCursor, theEnd, aValue, aFormat);
-  if (aResult.ec == std::errc::result_out_of_range)
+  if (aResult.ec == std::errc::result_out_of_range && aResult.ptr == theEnd) // "1e400"; "1e400x" is no number
   {
     theError = quoteField(theBegin, theEnd) + " is out of the range of a double";
     return false;

@@ -22,6 +22,12 @@ CASES = [
     ("NaN", ["--from", "YawPitchRoll"], "nan 0 0\n", 1, ["line 1", "field 1 (alpha)", "not a finite"], 0),
     ("out of range", ["--from", "matrix"], "1 0 0 0 1 0 0 0 1e400\n", 1,
      ["line 1", "field 9 (m33)", "out of the range"], 0),
+    # found by fuzz/gprot (regressions/hex-exponent-with-two-signs): libstdc++'s from_chars read 0x1p+-1 as 0.5
+    ("two signs in a hexadecimal exponent", ["--from", "quat"], "0 0 0 1\n0x1p+-1 0 0 1\n", 1,
+     ["line 2", "field 1 (x)", '"0x1p+-1" is not a number'], 1),
+    # found by fuzz/gprot (regressions/out-of-range-then-not-a-number): was "out of the range of a double"
+    ("out of range, then more characters", ["--from", "quat"], "0 0 0 1\n1e400x 0 0 1\n0x6p6666x 0 0 1\n", 1,
+     ["line 2", "field 1 (x)", '"1e400x" is not a number'], 1),
     ("not orthonormal", ["--from", "matrix"], "1 0 0 0 1 0 0 0 1\n1 0 0 0 2 0 0 0 1\n", 1,
      ["line 2", "fields 1-9", "not a rotation matrix", "|M^T M - I| is 3", "tolerance 2e-06"], 1),
     ("six-decimal matrix accepted by default, refused by --tol 1e-7",
