@@ -4,7 +4,7 @@ project(TKMathLite VERSION 0.1.0 DESCRIPTION "OCCT 7.6.3 gp rotation math, bit f
 option(TKMATHLITE_BUILD_TESTS "Build the unit tests (GoogleTest)" ON)
 option(TKMATHLITE_BUILD_COMPARE "Build the comparison suite when OpenCASCADE is found" ON)
 option(TKMATHLITE_REQUIRE_COMPARE "Fail the configuration when the comparison suite cannot be built" OFF)
-option(TKMATHLITE_BUILD_FUZZ "Build the libFuzzer differential target fuzz/compare (needs clang++)" OFF)
+option(TKMATHLITE_BUILD_FUZZ "Build the libFuzzer targets fuzz/compare (with OCCT) and fuzz/gprot (needs clang++)" OFF)
 option(TKMATHLITE_BUILD_BENCH "Build the benchmarks against OpenCASCADE when Google Benchmark is found" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -96,3 +96,6 @@ if(TKMATHLITE_BUILD_COMPARE)
 endif()
 
 add_subdirectory(gprot)
+if(TKMATHLITE_BUILD_FUZZ AND TKMATHLITE_BUILD_GPROT)
+  add_subdirectory(fuzz/gprot)
+endif()

@@ -1,5 +1,14 @@
 # End-to-end tests of gprot: OCCT's bits (when OpenCASCADE is found), the seed example, bad input, the
 # escaping of input quoted in messages, a batch of a million lines in constant memory, and the documentation.
+# The properties of the fuzz target (fuzz/gprot/) over its committed seed corpus and regressions, built
+# without libFuzzer: a finding kept in fuzz/gprot/regressions/ stays a regular test.
+add_executable(gprot_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/gprot/Fuzz_Target.cxx
+                                 ${PROJECT_SOURCE_DIR}/fuzz/gprot/Replay_Main.cxx)
+target_link_libraries(gprot_fuzz_replay PRIVATE gprot_core)
+target_compile_options(gprot_fuzz_replay PRIVATE ${TKMATHLITE_FP_FLAGS} -Wall -Wextra)
+add_test(NAME gprot.fuzz_corpus_replay
+  COMMAND gprot_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/gprot/corpus ${PROJECT_SOURCE_DIR}/fuzz/gprot/regressions)
+
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(STATUS "gprot: python3 not found, end-to-end tests skipped")
