@@ -16,6 +16,9 @@ cp -n "$here"/corpus/* "$work/corpus/" 2>/dev/null || true
 log="$work/run-$(date +%Y%m%d-%H%M%S).log"
 echo "tkml_fuzz_gprot for ${seconds}s on one core, corpus $work/corpus, log $log"
 status=0
+# No allocation stacks in ASan's bookkeeping (a sixth of the time per execution goes to recording them); replay a
+# crash-* file with ASAN_OPTIONS= to see them in a report.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-malloc_context_size=0}"
 # Inputs up to 1 KiB: 8 option bytes and a batch file of a few lines to some dozens (a line is at most about 250 bytes;
 # long lines are reached through the small line limits the options can set).
 "$bin" -max_total_time="$seconds" -print_final_stats=1 -max_len=1024 -timeout=10 -rss_limit_mb=2048 \
