@@ -25,7 +25,7 @@ import run_escaping  # noqa: E402
 
 SEQUENCES = gprot_test_inputs.SEQUENCES
 TOLERANCES = [2e-6, 0.0, 1e-12, 1e-7, 0.01, 1.0, 1e6, 1e300]  # Fuzz_Target.cxx, kTolerances
-MAX_INPUT = 1024  # run.sh's -max_len
+MAX_INPUT = 256  # run.sh's -max_len
 
 
 def from_index(name):
@@ -85,6 +85,15 @@ def from_arguments(args):
     return opts, values
 
 
+def shortened(text):
+    """text with every field longer than 100 bytes cut to its first and last 50 (a long bad field stays long
+    and bad, and the input fits MAX_INPUT)."""
+    lines = []
+    for line in text.split(b"\n"):
+        lines.append(b" ".join(f if len(f) <= 100 else f[:50] + f[-50:] for f in line.split(b" ")))
+    return b"\n".join(lines)
+
+
 def write(outdir, name, data):
     assert len(data) <= MAX_INPUT, (name, len(data))
     with open(os.path.join(outdir, name), "wb") as out:
@@ -110,7 +119,7 @@ def main():
         text = b""
         for line in lines:
             piece = (line + "\n").encode()
-            if len(text) + len(piece) + 8 > MAX_INPUT // 2:
+            if len(text) + len(piece) + 8 > MAX_INPUT:
                 break
             text += piece
         for v, variant in enumerate(variants):
@@ -143,9 +152,7 @@ def main():
                     stdin = " ".join(values).encode("latin-1")
                 if isinstance(stdin, str):
                     stdin = stdin.encode()
-                data = header(**opts) + stdin
-                if len(data) > MAX_INPUT:
-                    data = data[:MAX_INPUT - 1] + b"\n"  # the long field, cut to fit
+                data = header(**opts) + shortened(stdin)
             write(outdir, "%s-%s" % (suite, slug), data)
             count += 1
     # --keep-going with good and bad lines (run_bad_input.py's last case).

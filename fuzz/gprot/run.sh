@@ -19,9 +19,10 @@ status=0
 # No allocation stacks in ASan's bookkeeping (a sixth of the time per execution goes to recording them); replay a
 # crash-* file with ASAN_OPTIONS= to see them in a report.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-malloc_context_size=0}"
-# Inputs up to 1 KiB: 8 option bytes and a batch file of a few lines to some dozens (a line is at most about 250 bytes;
-# long lines are reached through the small line limits the options can set).
-"$bin" -max_total_time="$seconds" -print_final_stats=1 -max_len=1024 -timeout=10 -rss_limit_mb=2048 \
+# Inputs up to 256 bytes: 8 option bytes and a batch file of one to some ten lines (a matrix in %a is about 200
+# bytes). Every property is a property of each line and of the run, so short inputs lose none, and they cost a
+# third of the time of 1 KiB ones; long lines are reached through the small line limits the options can set.
+"$bin" -max_total_time="$seconds" -print_final_stats=1 -max_len=256 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$work/" "$@" "$work/corpus" >"$log" 2>&1 || status=$?
 grep -E '^stat::number_of_executed_units|^stat::average_exec_per_sec|^stat::new_units_added|^Done ' "$log" || true
 if [ "$status" -ne 0 ]; then
