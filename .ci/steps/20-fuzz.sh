@@ -5,7 +5,8 @@
 #   or on a crash. Cost measured here: build 3.2 min of CPU (-j2; 19 min wall on a machine loaded by others,
 #   about 4 min unloaded), then 61 s of fuzzing (85091 executions, 2785828 calls).
 # - fuzz/gprot/ (gprot's line parser, conversions, formatting and batch loop): fails on a failed property, a
-#   sanitizer report or a crash. Cost: its build adds 26 s of CPU, then 61 s of fuzzing.
+#   sanitizer report or a crash. Cost measured here: its build adds 41 s of CPU (4 min wall under load 20),
+#   then 61 s of fuzzing (24362 executions).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
