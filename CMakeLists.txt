@@ -8,7 +8,7 @@ set(TKMATHLITE_COMPARE AUTO CACHE STRING
     "Comparison suite against the real OCCT: AUTO (when OpenCASCADE and GoogleTest are found), ON (required), OFF")
 set_property(CACHE TKMATHLITE_COMPARE PROPERTY STRINGS AUTO ON OFF)
 option(TKMATHLITE_BUILD_BENCH "Benchmarks against OCCT, with the comparison suite, when Google Benchmark is found" ON)
-option(TKMATHLITE_BUILD_FUZZ "libFuzzer targets (needs clang++)" OFF)
+option(TKMATHLITE_BUILD_FUZZ "libFuzzer targets: fuzz/compare (needs OCCT) and fuzz/gprot (needs clang++)" OFF)
 # How the library is built.
 option(TKMATHLITE_LTO "Ship link-time-optimisation objects: off, as a user's -flto would otherwise inline our compiled members and, on FMA targets, contract them" OFF)
 option(TKMATHLITE_SANITIZE "Every target with AddressSanitizer and UndefinedBehaviorSanitizer (for the test suite)" OFF)
@@ -147,3 +147,6 @@ if(TKMATHLITE_BUILD_COMPARE)
 endif()
 
 add_subdirectory(gprot)
+if(TKMATHLITE_BUILD_FUZZ AND TKMATHLITE_BUILD_GPROT)
+  add_subdirectory(fuzz/gprot)
+endif()
