@@ -4,9 +4,10 @@
 # One build per macro of the No_Exception family that the headers in scope use: the case objects of both sides
 # get the define (OCCT's inline checks and the clone's disappear alike; both libraries stay as built), only the
 # report is built, and it must show every call identical to OCCT. The No_Exception build is also instrumented
-# with ASan + UBSan: it proves that the cases never hand an out-of-range index to an unchecked accessor of
-# either library (that would be undefined behaviour in OCCT, nothing to compare). About 12-15 minutes on 2 cores
-# (measured at -j1 on a shared machine: 9 min for the sanitized build, 4.5 min for each other one, 15-30 s a report).
+# with ASan + UBSan and linked with -flto: it proves that the cases never hand an out-of-range index to an
+# unchecked accessor of either library (that would be undefined behaviour in OCCT, nothing to compare), and that
+# the library's compiled members keep their checks when the user's unchecked inline copies are in the same LTO
+# link.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -29,12 +30,17 @@ echo "user-side defines, one build each: $defines"
 failed=""
 for define in $defines; do
   start=$(date +%s)
-  dir="build-noexc-${define}"
-  sanitize=OFF
-  [ "$define" = No_Exception ] && sanitize=ON
+  # No_Exception: sanitized, and linked with -flto (a user's unchecked copies of inline members must not stand in
+  # for the library's checked ones). Each No_<Class>: one shared tree, reconfigured (the clone libraries, which
+  # do not see user defines, are built once), plain link.
+  if [ "$define" = No_Exception ]; then
+    dir=build-noexc sanitize=ON lto=ON
+  else
+    dir=build-noexc-class sanitize=OFF lto=OFF
+  fi
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_COMPARE=ON -DTKMATHLITE_BUILD_TESTS=OFF \
     -DTKMATHLITE_BUILD_BENCH=OFF -DTKMATHLITE_BUILD_FUZZ=OFF -DTKMATHLITE_SANITIZE="$sanitize" \
-    -DTKMATHLITE_COMPARE_USER_DEFINES="$define" -DTKMATHLITE_USER_LTO=ON >/dev/null
+    -DTKMATHLITE_COMPARE_USER_DEFINES="$define" -DTKMATHLITE_USER_LTO="$lto" >/dev/null
   cmake --build "$dir" -j2 --target tkml_compare_report >"$dir/build.log" 2>&1 || { tail -50 "$dir/build.log"; exit 1; }
   if "$dir/compare/tkml_compare_report" --summary >"$dir/report.txt" 2>&1; then
     result=ok
@@ -42,7 +48,7 @@ for define in $defines; do
     result=FAILED
     failed="$failed $define"
   fi
-  echo "-D$define (sanitizers $sanitize): $(grep '^total:' "$dir/report.txt" || echo 'no total line'); $result ($(( $(date +%s) - start )) s)"
+  echo "-D$define (sanitizers $sanitize, -flto $lto): $(grep '^total:' "$dir/report.txt" || echo 'no total line'); $result ($(( $(date +%s) - start )) s)"
   if [ "$result" != ok ]; then
     grep -E 'DIFFERS|harness:|not compared|unknown member|ERROR: |runtime error' "$dir/report.txt" | head -40 || tail -40 "$dir/report.txt"
   fi
