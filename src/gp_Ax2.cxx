@@ -13,8 +13,7 @@ TKMATHLITE_NS_BEGIN
 
 TKMATHLITE_FLATTEN gp_Ax2::gp_Ax2(const gp_Pnt& P, const gp_Dir& V) : axis(P, V)
 {
-  // SetXDirection(NormalTo(V)), step for step, on locals (V is N): the fields are written once instead of
-  // written and read back, which stalls on store forwarding.
+  // SetXDirection(NormalTo(V)), step for step, on locals (V is N), the fields written once.
   const gp_Dir aX = V.CrossCrossed(TKMathLite_Frames::NormalTo(V), V);
   const gp_Dir aY = V.Crossed(aX);
   vxdir = aX;

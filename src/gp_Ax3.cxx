@@ -13,17 +13,14 @@ TKMATHLITE_NS_BEGIN
 
 TKMATHLITE_FLATTEN gp_Ax3::gp_Ax3(const gp_Pnt& theP, const gp_Dir& theV) : axis(theP, theV)
 {
-  // Unlike gp_Ax2(P, V), X is kept as chosen, without a projection through theV. Computed on locals and
-  // written once: reading back the fields just written stalls on store forwarding.
+  // Unlike gp_Ax2(P, V), X is kept as chosen, without a projection through theV. Computed on locals, written once.
   const gp_Dir aX = TKMathLite_Frames::NormalTo(theV);
   const gp_Dir aY = theV.Crossed(aX);
   vxdir = aX;
   vydir = aY;
 }
 
-// Kept out of line: inlined after a copy of the frame (as in Mirrored, or a caller's copy), the
-// compiler pairs the reversed components into 16-byte loads that straddle the copy's 16-byte stores,
-// which cannot be forwarded and stall; called, it reads them one by one.
+// Kept out of line: inlined after a copy of the frame, it stalls on store forwarding (docs/performance.md).
 Standard_NOINLINE void gp_Ax3::Mirror(const gp_Pnt& theP)
 {
   axis.Mirror(theP);

@@ -139,8 +139,7 @@ void gp_Mat::SetRotation(const gp_XYZ& theAxis, const Standard_Real theAng)
   // Rodrigues: R = I + sin(a) K + (1 - cos(a)) K^2 for the unit axis n, with K the cross matrix of
   // n and K^2 = n n^T - I written out below. The axis is not checked (a null one gives NaN). Entry by
   // entry, as SetCross, Multiply(sin), Add(identity) and Add((K^2) * versine) would leave it:
-  // ((K(i,j) sin) + I(i,j)) + P(i,j) versine, each rounded on its own. Computed in locals and written
-  // once, rather than stored after every step and read straight back.
+  // ((K(i,j) sin) + I(i,j)) + P(i,j) versine, each rounded on its own. Computed in locals, written once.
   const Standard_Real aLength = theAxis.Modulus();
   const Standard_Real aA = theAxis.X() / aLength;
   const Standard_Real aB = theAxis.Y() / aLength;

@@ -56,8 +56,7 @@ gp_Pnt gp_Pnt::Mirrored(const gp_Ax2& theA2) const
 
 void gp_Pnt::Transform(const gp_Trsf& theT)
 {
-  // The same steps on a local copy, written back once: done in place, each step's stores were read
-  // back by the next one through memory.
+  // The same steps on a local copy, written back once.
   gp_XYZ aCoord = myXYZ;
   switch (theT.Form())
   {

@@ -132,9 +132,7 @@ inline void rotationEntries(const Standard_Real theX, const Standard_Real theY, 
 
 //! Normalize() on four components held in locals, with the same steps: the norm through the checked
 //! Sqrt; below gp::Resolution() first StabilizeLength() (the zero quaternion becomes the identity) and
-//! the new norm; then every component times 1 / norm. The callers write their object once at the end,
-//! instead of storing the components and reading them straight back, which the processor cannot
-//! forward to its wider loads (a stall).
+//! the new norm; then every component times 1 / norm. The callers write their object once at the end.
 inline void normalizeComponents(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ, Standard_Real& theW)
 {
   Standard_Real aNorm = Sqrt(theX * theX + theY * theY + theZ * theZ + theW * theW);

@@ -126,10 +126,7 @@ inline ProductBranch productBranchOf(const gp_TrsfForm theMine, const gp_TrsfFor
 //! be either operand. Forced inline: the callers keep their matrices in registers, and a
 //! link-time-optimised program can run out of inlining budget before it reaches this (the
 //! benchmark binary does), which leaves a call with both matrices passed through memory.
-//! The compiler reads theRight in pairs of neighbouring entries, some of them straddling 16-byte
-//! boundaries of the object. When theRight belongs to an object the caller has just copied (in
-//! 16-byte pieces), such a load waits until both pieces are written (a store-forwarding stall); so
-//! callers pass a local copy of such a matrix, which is read in the object's own 16-byte pieces.
+//! Callers pass a local copy of a matrix they have just copied (store forwarding: docs/performance.md).
 TKMATHLITE_ALWAYS_INLINE void multiplyEntries(const Standard_Real theLeft[3][3], const Standard_Real theRight[3][3],
                                               Standard_Real theProd[3][3])
 {
@@ -186,9 +183,8 @@ void orthonormalise(gp_XYZ& theA, gp_XYZ& theB, gp_XYZ& theC)
 
 void gp_Trsf::SetMirror(const gp_Ax1& theA1)
 {
-  // The steps of SetDot, Multiply(-2), SetDiagonal(+1), myLoc.Multiply, Add and Multiply(-1), on locals:
-  // the fields are written once at the end instead of being stored and read straight back (a
-  // store-forwarding stall for each wide reload of narrow stores).
+  // The steps of SetDot, Multiply(-2), SetDiagonal(+1), myLoc.Multiply, Add and Multiply(-1), on locals,
+  // the fields written once at the end (docs/performance.md).
   const gp_XYZ& anOrigin = theA1.Location().XYZ();
   const gp_XYZ& aDir = theA1.Direction().XYZ();
   const Standard_Real aDx = aDir.X();
@@ -554,8 +550,7 @@ gp_Mat gp_Trsf::VectorialPart() const
   }
   if (myForm == gp_Scale || myForm == gp_PntMirror)
   {
-    // Only the diagonal is scaled (s * m(i,i)), the other entries are kept. Built straight into the
-    // result: three entries stored into a copy would be read back across its wider stores.
+    // Only the diagonal is scaled (s * m(i,i)), the other entries are kept; built straight into the result.
     const Standard_Real(*aM)[3] = myMatrix.myMat;
     return gp_Mat(myScale * aM[0][0], aM[0][1], aM[0][2], aM[1][0], myScale * aM[1][1], aM[1][2], aM[2][0], aM[2][1],
                   myScale * aM[2][2]);
@@ -607,8 +602,7 @@ void gp_Trsf::Invert()
 void gp_Trsf::Multiply(const gp_Trsf& theT)
 {
   // Every branch reads theT's fields only before it writes the same field of this, so theT may be *this.
-  // The form is written last: its 4-byte store sits next to myScale, which a wider load would read
-  // back across it (a store-forwarding stall).
+  // The form is written last (store forwarding: docs/performance.md).
   const gp_TrsfForm aMine = myForm;
   const gp_TrsfForm aTheirs = theT.myForm;
   switch (productBranchOf(aMine, aTheirs))
@@ -897,6 +891,29 @@ void gp_Trsf::PreMultiply(const gp_Trsf& theT)
   }
 }
 
+namespace
+{
+//! Power's binary powering over theRemaining = |n| - 1 >= 1: theMultiply folds the current power into the
+//! result where the low bit is set, theSquare squares the power, until the last bit.
+template <class TheMultiply, class TheSquare>
+inline void powerLoop(int theRemaining, const TheMultiply& theMultiply, const TheSquare& theSquare)
+{
+  for (;;)
+  {
+    if (theRemaining % 2 == 1)
+    {
+      theMultiply();
+    }
+    if (theRemaining == 1)
+    {
+      break;
+    }
+    theSquare();
+    theRemaining /= 2;
+  }
+}
+} // namespace
+
 // Kept out of line, for the reason given at gp_Mat::Power (measured otherwise: its first tests
 // inlined into the caller and the rest called, 5% more instructions than the reference, 10% slower).
 Standard_NOINLINE void gp_Trsf::Power(const Standard_Integer theN)
@@ -934,77 +951,50 @@ Standard_NOINLINE void gp_Trsf::Power(const Standard_Integer theN)
   if (myForm == gp_Translation)
   {
     gp_XYZ aStep = myLoc;
-    for (;;)
-    {
-      if (aRemaining % 2 == 1)
-      {
-        myLoc.Add(aStep);
-      }
-      if (aRemaining == 1)
-      {
-        break;
-      }
-      aStep.Add(aStep);
-      aRemaining /= 2;
-    }
+    powerLoop(
+        aRemaining, [&] { myLoc.Add(aStep); }, [&] { aStep.Add(aStep); });
   }
   else if (myForm == gp_Scale)
   {
     gp_XYZ aStep = myLoc;
     Standard_Real aFactor = myScale;
-    for (;;)
-    {
-      if (aRemaining % 2 == 1)
-      {
-        myLoc.Add(aStep.Multiplied(myScale));
-        myScale = myScale * aFactor;
-      }
-      if (aRemaining == 1)
-      {
-        break;
-      }
-      aStep.Add(aStep.Multiplied(aFactor));
-      aFactor = aFactor * aFactor;
-      aRemaining /= 2;
-    }
+    powerLoop(
+        aRemaining,
+        [&]
+        {
+          myLoc.Add(aStep.Multiplied(myScale));
+          myScale = myScale * aFactor;
+        },
+        [&]
+        {
+          aStep.Add(aStep.Multiplied(aFactor));
+          aFactor = aFactor * aFactor;
+        });
   }
   else if (myForm == gp_Rotation)
   {
     gp_Mat aPower = myMatrix;
     if (myLoc.X() == 0.0 && myLoc.Y() == 0.0 && myLoc.Z() == 0.0)
     {
-      for (;;)
-      {
-        if (aRemaining % 2 == 1)
-        {
-          multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
-        }
-        if (aRemaining == 1)
-        {
-          break;
-        }
-        multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
-        aRemaining /= 2;
-      }
+      powerLoop(
+          aRemaining, [&] { multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat); },
+          [&] { multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat); });
     }
     else
     {
       gp_XYZ aStep = myLoc;
-      for (;;)
-      {
-        if (aRemaining % 2 == 1)
-        {
-          myLoc.Add(matrixTimes(myMatrix.myMat, aStep));
-          multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
-        }
-        if (aRemaining == 1)
-        {
-          break;
-        }
-        aStep.Add(matrixTimes(aPower.myMat, aStep));
-        multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
-        aRemaining /= 2;
-      }
+      powerLoop(
+          aRemaining,
+          [&]
+          {
+            myLoc.Add(matrixTimes(myMatrix.myMat, aStep));
+            multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
+          },
+          [&]
+          {
+            aStep.Add(matrixTimes(aPower.myMat, aStep));
+            multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
+          });
     }
   }
   else if (myForm == gp_PntMirror || myForm == gp_Ax1Mirror || myForm == gp_Ax2Mirror)
@@ -1022,23 +1012,20 @@ Standard_NOINLINE void gp_Trsf::Power(const Standard_Integer theN)
     gp_XYZ aStep = myLoc;
     Standard_Real aFactor = myScale;
     gp_Mat aPower = myMatrix;
-    for (;;)
-    {
-      if (aRemaining % 2 == 1)
-      {
-        myLoc.Add(matrixTimes(myMatrix.myMat, aStep).Multiplied(myScale));
-        myScale = myScale * aFactor;
-        multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
-      }
-      if (aRemaining == 1)
-      {
-        break;
-      }
-      aFactor = aFactor * aFactor;
-      aStep.Add(matrixTimes(aPower.myMat, aStep).Multiplied(aFactor));
-      multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
-      aRemaining /= 2;
-    }
+    powerLoop(
+        aRemaining,
+        [&]
+        {
+          myLoc.Add(matrixTimes(myMatrix.myMat, aStep).Multiplied(myScale));
+          myScale = myScale * aFactor;
+          multiplyEntries(myMatrix.myMat, aPower.myMat, myMatrix.myMat);
+        },
+        [&]
+        {
+          aFactor = aFactor * aFactor;
+          aStep.Add(matrixTimes(aPower.myMat, aStep).Multiplied(aFactor));
+          multiplyEntries(aPower.myMat, aPower.myMat, aPower.myMat);
+        });
     // Set once the loop is done, as in Multiply.
     myForm = gp_CompoundTrsf;
   }
