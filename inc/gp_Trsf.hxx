@@ -200,6 +200,9 @@ private:
 
 TKMATHLITE_NS_END
 
+// What OCCT's plane transformation header (not part of this library yet) brings along.
+#include "gp_Mat2d.hxx"
+#include "gp_XY.hxx"
 #include "gp_Vec.hxx"
 #include "gp_Pnt.hxx"
 

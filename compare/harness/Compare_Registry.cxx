@@ -235,9 +235,11 @@ CaseResult runPair(const Pair& thePair)
       ++aResult.beyondTolerance;
       if (aResult.firstFailures.size() < 3)
       {
-        aResult.firstFailures.push_back("call " + std::to_string(aCall) + ": " + aDiff.detail +
-                                        "\n    OCCT:  " + anOutOcct.outcome + " " + describeValues(anOutOcct.values) +
-                                        "\n    clone: " + anOutClone.outcome + " " + describeValues(anOutClone.values));
+        aResult.firstFailures.push_back(
+            "call " + std::to_string(aCall) + ": " + aDiff.detail +
+            (anOutOcct.inputs.empty() ? std::string() : "\n    inputs: " + describeValues(anOutOcct.inputs)) +
+            "\n    OCCT:  " + anOutOcct.outcome + " " + describeValues(anOutOcct.values) +
+            "\n    clone: " + anOutClone.outcome + " " + describeValues(anOutClone.values));
       }
     }
   }

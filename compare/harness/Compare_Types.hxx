@@ -19,6 +19,7 @@ struct Out
   std::vector<double> values;
   std::string textOut;          //!< every piece given to text(), one per line
   std::string outcome = "none"; //!< "none", or the class name of the exception that escaped
+  std::vector<double> inputs;   //!< the call's inputs as the case noted them: printed with a failure, not compared
 
   void put(double theValue) { values.push_back(theValue); }
   void put(int theValue) { values.push_back(static_cast<double>(theValue)); }

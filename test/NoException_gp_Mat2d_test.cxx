@@ -1,0 +1,62 @@
+// TKMath-lite unit tests: the index accessors of the plane matrices with the range checks compiled out
+// (-DNo_Exception).
+//
+// Its own executable. A row or column outside 1..2 addresses row (column) 2, never memory outside the object (the
+// sanitizer build runs it under ASan).
+#include "gp_Mat2d.hxx"
+#include "gp_XY.hxx"
+
+#include <gtest/gtest.h>
+
+#include <climits>
+
+#ifndef No_Exception
+#error "this test is built with -DNo_Exception"
+#endif
+
+namespace
+{
+const int kIndices[] = {1, 2, 0, 3, -1, INT_MIN, INT_MAX};
+
+int landing(const int theIndex) { return theIndex == 1 ? 1 : 2; }
+
+//! The matrix with rows (1, 2), (3, 4).
+gp_Mat2d sample()
+{
+  gp_Mat2d aM;
+  aM.SetRows(gp_XY(1.0, 2.0), gp_XY(3.0, 4.0));
+  return aM;
+}
+
+double sampleEntry(const int theRow, const int theCol) { return 2.0 * (landing(theRow) - 1) + landing(theCol); }
+} // namespace
+
+TEST(NoException_gp_Mat2d, ValueOutsideRangeStaysInsideTheMatrix)
+{
+  const gp_Mat2d aM = sample();
+  for (const int aRow : kIndices)
+  {
+    for (const int aCol : kIndices)
+    {
+      EXPECT_EQ(aM.Value(aRow, aCol), sampleEntry(aRow, aCol)) << "(" << aRow << ", " << aCol << ")";
+      EXPECT_EQ(aM(aRow, aCol), sampleEntry(aRow, aCol)) << "(" << aRow << ", " << aCol << ")";
+    }
+  }
+}
+
+TEST(NoException_gp_Mat2d, SetValueAndChangeValueOutsideRangeWriteRowOrColumnTwo)
+{
+  for (const int aRow : kIndices)
+  {
+    for (const int aCol : kIndices)
+    {
+      gp_Mat2d aM = sample();
+      aM.SetValue(aRow, aCol, -1.0);
+      EXPECT_EQ(aM.Value(landing(aRow), landing(aCol)), -1.0) << "(" << aRow << ", " << aCol << ")";
+      gp_Mat2d aN = sample();
+      aN.ChangeValue(aRow, aCol) = -2.0;
+      aN(aRow, aCol) += 1.0;
+      EXPECT_EQ(aN.Value(landing(aRow), landing(aCol)), -1.0) << "(" << aRow << ", " << aCol << ")";
+    }
+  }
+}
