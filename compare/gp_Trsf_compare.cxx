@@ -1,5 +1,5 @@
 // TKMath-lite comparison cases: gp_Trsf against OCCT 7.6.3, every public member.
-#include "harness/Compare_Build.hxx"
+#include "harness/Compare_Build2d.hxx"
 
 #include <cfloat>
 #include <climits>
@@ -14,6 +14,7 @@
 #include <gp_Pnt.hxx>
 #include <gp_Quaternion.hxx>
 #include <gp_Trsf.hxx>
+#include <gp_Trsf2d.hxx>
 #include <gp_TrsfForm.hxx>
 #include <gp_Vec.hxx>
 #include <gp_XYZ.hxx>
@@ -228,6 +229,15 @@ CMP_CASE(gp_Trsf, "gp_Trsf()", zero)
 {
   (void)in;
   emit(out, gp_Trsf());
+}
+
+CMP_CASE(gp_Trsf, "gp_Trsf(gp_Trsf2d)", forms)
+{
+  // every form of the plane transformation (gp_Ax1Mirror is the one that changes on the way), and the plane
+  // part of a 3D one
+  const gp_Trsf2d aT = in.pick(3) == 0 ? gp_Trsf2d(anyTrsf(in)) : (in.flag() ? trsf2dOfCase(in) : anyTrsf2d(in));
+  note(out, aT);
+  emit(out, gp_Trsf(aT));
 }
 
 CMP_CASE(gp_Trsf, "SetMirror(gp_Pnt)", random)

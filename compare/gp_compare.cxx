@@ -1,11 +1,14 @@
 // TKMath-lite comparison cases: the package statics of gp against OCCT 7.6.3.
-#include "harness/Compare_Build.hxx"
+#include "harness/Compare_Build2d.hxx"
 
 #include <gp.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
+#include <gp_Ax2d.hxx>
 #include <gp_Dir.hxx>
+#include <gp_Dir2d.hxx>
 #include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
 
 CMP_SIDE_BEGIN
 
@@ -85,6 +88,41 @@ CMP_CASE_N(gp, "YOZ()", random, 10)
   (void)in;
   emit(out, gp::YOZ());
   out.put(&gp::YOZ() == &gp::YOZ());
+}
+
+CMP_CASE_N(gp, "Origin2d()", random, 10)
+{
+  (void)in;
+  emit(out, gp::Origin2d());
+  out.put(&gp::Origin2d() == &gp::Origin2d());
+}
+
+CMP_CASE_N(gp, "DX2d()", random, 10)
+{
+  (void)in;
+  emit(out, gp::DX2d());
+  out.put(&gp::DX2d() == &gp::DX2d());
+}
+
+CMP_CASE_N(gp, "DY2d()", random, 10)
+{
+  (void)in;
+  emit(out, gp::DY2d());
+  out.put(&gp::DY2d() == &gp::DY2d());
+}
+
+CMP_CASE_N(gp, "OX2d()", random, 10)
+{
+  (void)in;
+  emit(out, gp::OX2d());
+  out.put(&gp::OX2d() == &gp::OX2d());
+}
+
+CMP_CASE_N(gp, "OY2d()", random, 10)
+{
+  (void)in;
+  emit(out, gp::OY2d());
+  out.put(&gp::OY2d() == &gp::OY2d());
 }
 
 CMP_SIDE_END

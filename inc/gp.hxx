@@ -1,4 +1,4 @@
-// TKMath-lite: gp, the package class: the resolution and the standard frame of reference.
+// TKMath-lite: gp, the package class: the resolution and the standard frames of reference of space and plane.
 #ifndef TKMathLite_gp_hxx
 #define TKMathLite_gp_hxx
 
@@ -16,6 +16,9 @@ class gp_Ax2;
 class gp_Ax1;
 class gp_Dir;
 class gp_Pnt;
+class gp_Pnt2d;
+class gp_Dir2d;
+class gp_Ax2d;
 
 //! Package-level constants of gp. Each accessor returns a reference to one object made on first use.
 class gp
@@ -40,6 +43,14 @@ public:
   Standard_EXPORT static const gp_Ax2& XOY();
   Standard_EXPORT static const gp_Ax2& ZOX();
   Standard_EXPORT static const gp_Ax2& YOZ();
+  //! The plane point (0, 0).
+  Standard_EXPORT static const gp_Pnt2d& Origin2d();
+  //! The plane unit directions (1, 0) and (0, 1).
+  Standard_EXPORT static const gp_Dir2d& DX2d();
+  Standard_EXPORT static const gp_Dir2d& DY2d();
+  //! The plane axes through the origin along DX2d and DY2d.
+  Standard_EXPORT static const gp_Ax2d& OX2d();
+  Standard_EXPORT static const gp_Ax2d& OY2d();
 };
 
 TKMATHLITE_NS_END

@@ -23,6 +23,7 @@ class gp_Ax2;
 class gp_Ax3;
 class gp_Pnt;
 class gp_Quaternion;
+class gp_Trsf2d;
 class gp_Vec;
 
 // Some platform headers (windows.h) provide a SetForm macro, which would rewrite the member name.
@@ -39,6 +40,10 @@ public:
 
   //! The identity: form gp_Identity, scale 1, M the identity, t = (0, 0, 0).
   gp_Trsf();
+
+  //! theT acting on the XY plane and leaving Z alone: its scale, form, 2x2 matrix (with 1 for Z) and
+  //! translation (with Z 0). A line mirror becomes the half turn about that line: scale 1, matrix negated.
+  Standard_EXPORT gp_Trsf(const gp_Trsf2d& theT);
 
   //! Point symmetry through theP: scale -1, M the identity, t = 2 * theP.
   void SetMirror(const gp_Pnt& theP);
@@ -200,9 +205,7 @@ private:
 
 TKMATHLITE_NS_END
 
-// What OCCT's plane transformation header (not part of this library yet) brings along.
-#include "gp_Mat2d.hxx"
-#include "gp_XY.hxx"
+#include "gp_Trsf2d.hxx"
 #include "gp_Vec.hxx"
 #include "gp_Pnt.hxx"
 

@@ -1,10 +1,13 @@
-// TKMath-lite: the package statics of gp (standard points, directions, axes and frames).
+// TKMath-lite: the package statics of gp (standard points, directions, axes and frames of space and plane).
 #include "gp.hxx"
 
 #include "gp_Ax1.hxx"
 #include "gp_Ax2.hxx"
+#include "gp_Ax2d.hxx"
 #include "gp_Dir.hxx"
+#include "gp_Dir2d.hxx"
 #include "gp_Pnt.hxx"
+#include "gp_Pnt2d.hxx"
 
 TKMATHLITE_NS_BEGIN
 
@@ -69,6 +72,36 @@ const gp_Ax2& gp::YOZ()
 {
   static const gp_Ax2 aYOZ(gp_Pnt(0., 0., 0.), gp_Dir(1., 0., 0.), gp_Dir(0., 1., 0.));
   return aYOZ;
+}
+
+const gp_Pnt2d& gp::Origin2d()
+{
+  static const gp_Pnt2d aOrigin2d(0., 0.);
+  return aOrigin2d;
+}
+
+const gp_Dir2d& gp::DX2d()
+{
+  static const gp_Dir2d aDX2d(1., 0.);
+  return aDX2d;
+}
+
+const gp_Dir2d& gp::DY2d()
+{
+  static const gp_Dir2d aDY2d(0., 1.);
+  return aDY2d;
+}
+
+const gp_Ax2d& gp::OX2d()
+{
+  static const gp_Ax2d aOX2d(gp_Pnt2d(0., 0.), gp_Dir2d(1., 0.));
+  return aOX2d;
+}
+
+const gp_Ax2d& gp::OY2d()
+{
+  static const gp_Ax2d aOY2d(gp_Pnt2d(0., 0.), gp_Dir2d(0., 1.));
+  return aOY2d;
 }
 
 TKMATHLITE_NS_END

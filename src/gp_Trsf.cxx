@@ -6,6 +6,7 @@
 #include "gp_Ax3.hxx"
 #include "gp_Pnt.hxx"
 #include "gp_Quaternion.hxx"
+#include "gp_Trsf2d.hxx"
 #include "gp_Vec.hxx"
 #include "Standard_ConstructionError.hxx"
 #include "TKMathLite_Json.hxx"
@@ -183,6 +184,26 @@ void orthonormalise(gp_XYZ& theA, gp_XYZ& theB, gp_XYZ& theC)
   theC.Normalize();
 }
 } // namespace
+
+gp_Trsf::gp_Trsf(const gp_Trsf2d& theT)
+    : myScale(theT.ScaleFactor()), myForm(theT.Form()),
+      myLoc(theT.TranslationPart().X(), theT.TranslationPart().Y(), 0.0)
+{
+  // The null matrix with the plane block and 1 for Z.
+  const gp_Mat2d& aPlane = theT.HVectorialPart();
+  Standard_Real(*aM)[3] = myMatrix.myMat;
+  aM[0][0] = aPlane.Value(1, 1);
+  aM[0][1] = aPlane.Value(1, 2);
+  aM[1][0] = aPlane.Value(2, 1);
+  aM[1][1] = aPlane.Value(2, 2);
+  aM[2][2] = 1.0;
+  if (myForm == gp_Ax1Mirror)
+  {
+    // The plane reflection s = -1, M is the half turn -M in space, with Z flipped too.
+    myScale = 1.0;
+    myMatrix.Multiply(-1.0);
+  }
+}
 
 void gp_Trsf::SetMirror(const gp_Ax1& theA1)
 {

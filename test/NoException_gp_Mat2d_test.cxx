@@ -1,9 +1,12 @@
-// TKMath-lite unit tests: the index accessors of the plane matrices with the range checks compiled out
-// (-DNo_Exception).
+// TKMath-lite unit tests: the index accessors of the plane matrices and transformations with the range checks
+// compiled out (-DNo_Exception).
 //
 // Its own executable. A row or column outside 1..2 addresses row (column) 2, never memory outside the object (the
 // sanitizer build runs it under ASan).
 #include "gp_Mat2d.hxx"
+#include "gp_Pnt2d.hxx"
+#include "gp_Trsf2d.hxx"
+#include "gp_Vec2d.hxx"
 #include "gp_XY.hxx"
 
 #include <gtest/gtest.h>
@@ -57,6 +60,29 @@ TEST(NoException_gp_Mat2d, SetValueAndChangeValueOutsideRangeWriteRowOrColumnTwo
       aN.ChangeValue(aRow, aCol) = -2.0;
       aN(aRow, aCol) += 1.0;
       EXPECT_EQ(aN.Value(landing(aRow), landing(aCol)), -1.0) << "(" << aRow << ", " << aCol << ")";
+    }
+  }
+}
+
+TEST(NoException_gp_Mat2d, TransformationValueOutsideRangeStaysInsideTheObject)
+{
+  // A translation by (4, 5) scaled by 2 about the origin: Value(r, c) is 2 delta(r, c) for c < 3 and the
+  // translation (8, 10) for c >= 3; a column below 1 reads column 2, a row outside 1..2 row 2.
+  gp_Trsf2d aT;
+  aT.SetTranslation(gp_Vec2d(4.0, 5.0));
+  gp_Trsf2d aScale;
+  aScale.SetScale(gp_Pnt2d(0.0, 0.0), 2.0);
+  aT.PreMultiply(aScale);
+  const double kTranslation[2] = {8.0, 10.0};
+  const int kCols[] = {1, 2, 3, 0, 4, -1, INT_MIN, INT_MAX};
+  for (const int aRow : kIndices)
+  {
+    for (const int aCol : kCols)
+    {
+      const int r = landing(aRow);
+      const bool isTranslation = aCol >= 3;
+      const double anExpected = isTranslation ? kTranslation[r - 1] : (r == landing(aCol) ? 2.0 : 0.0);
+      EXPECT_EQ(aT.Value(aRow, aCol), anExpected) << "(" << aRow << ", " << aCol << ")";
     }
   }
 }

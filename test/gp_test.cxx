@@ -1,9 +1,12 @@
-// TKMath-lite unit tests: the package statics of gp.
+// TKMath-lite unit tests: the package statics of gp, in space and in the plane.
 #include <gp.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
+#include <gp_Ax2d.hxx>
 #include <gp_Dir.hxx>
+#include <gp_Dir2d.hxx>
 #include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
 
 #include <gtest/gtest.h>
 
@@ -78,4 +81,24 @@ TEST(gp, EveryCallReturnsTheSameObject)
   EXPECT_EQ(&gp::XOY(), &gp::XOY());
   EXPECT_EQ(&gp::ZOX(), &gp::ZOX());
   EXPECT_EQ(&gp::YOZ(), &gp::YOZ());
+}
+
+TEST(gp, PlaneStatics)
+{
+  EXPECT_TRUE(isZero(gp::Origin2d().X(), false));
+  EXPECT_TRUE(isZero(gp::Origin2d().Y(), false));
+  EXPECT_EQ(1.0, gp::DX2d().X());
+  EXPECT_TRUE(isZero(gp::DX2d().Y(), false));
+  EXPECT_TRUE(isZero(gp::DY2d().X(), false));
+  EXPECT_EQ(1.0, gp::DY2d().Y());
+  EXPECT_TRUE(isZero(gp::OX2d().Location().X(), false));
+  EXPECT_EQ(1.0, gp::OX2d().Direction().X());
+  EXPECT_TRUE(isZero(gp::OY2d().Location().Y(), false));
+  EXPECT_EQ(1.0, gp::OY2d().Direction().Y());
+  EXPECT_TRUE(isZero(gp::OY2d().Direction().X(), false));
+  EXPECT_EQ(&gp::Origin2d(), &gp::Origin2d());
+  EXPECT_EQ(&gp::DX2d(), &gp::DX2d());
+  EXPECT_EQ(&gp::DY2d(), &gp::DY2d());
+  EXPECT_EQ(&gp::OX2d(), &gp::OX2d());
+  EXPECT_EQ(&gp::OY2d(), &gp::OY2d());
 }
