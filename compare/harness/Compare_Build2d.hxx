@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include <gp.hxx>
+#include <gp_Ax22d.hxx>
 #include <gp_Ax2d.hxx>
 #include <gp_Dir2d.hxx>
 #include <gp_Mat2d.hxx>
@@ -209,6 +210,35 @@ inline gp_Ax2d ax2d(cmp::In& in)
   const gp_Pnt2d aP = pnt2d(in);
   const gp_Dir2d aD = dir2d(in);
   return gp_Ax2d(aP, aD);
+}
+
+//! Plane frames of either sense, through each constructor; the two-direction one with directions of
+//! every relation (parallel ones included).
+inline gp_Ax22d ax22d(cmp::In& in)
+{
+  switch (in.pick(5))
+  {
+  case 0:
+    return gp_Ax22d();
+  case 1:
+  {
+    const gp_Pnt2d aP = pnt2d(in);
+    const gp_Dir2d aX = dir2d(in);
+    const gp_Dir2d aY = relatedDir2d(in, aX);
+    return gp_Ax22d(aP, aX, aY);
+  }
+  case 2:
+  {
+    const gp_Ax2d anA = ax2d(in);
+    return gp_Ax22d(anA, in.flag());
+  }
+  default:
+  {
+    const gp_Pnt2d aP = pnt2d(in);
+    const gp_Dir2d aV = dir2d(in);
+    return gp_Ax22d(aP, aV, in.flag());
+  }
+  }
 }
 
 //! Plane transformations of the forms the 2D setters make (identity, translation, rotation, scale, point and
@@ -436,6 +466,12 @@ inline void emit(cmp::Out& out, const gp_Ax2d& theA)
 {
   emit(out, theA.Location());
   emit(out, theA.Direction());
+}
+inline void emit(cmp::Out& out, const gp_Ax22d& theA)
+{
+  emit(out, theA.Location());
+  emit(out, theA.XDirection());
+  emit(out, theA.YDirection());
 }
 inline void emit(cmp::Out& out, const gp_Trsf2d& theT)
 {
