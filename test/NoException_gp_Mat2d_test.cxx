@@ -3,6 +3,7 @@
 //
 // Its own executable. A row or column outside 1..2 addresses row (column) 2, never memory outside the object (the
 // sanitizer build runs it under ASan).
+#include "gp_GTrsf2d.hxx"
 #include "gp_Mat2d.hxx"
 #include "gp_Pnt2d.hxx"
 #include "gp_Trsf2d.hxx"
@@ -83,6 +84,26 @@ TEST(NoException_gp_Mat2d, TransformationValueOutsideRangeStaysInsideTheObject)
       const bool isTranslation = aCol >= 3;
       const double anExpected = isTranslation ? kTranslation[r - 1] : (r == landing(aCol) ? 2.0 : 0.0);
       EXPECT_EQ(aT.Value(aRow, aCol), anExpected) << "(" << aRow << ", " << aCol << ")";
+    }
+  }
+}
+
+TEST(NoException_gp_Mat2d, GeneralTransformationAccessorsOutsideRangeStayInsideTheObject)
+{
+  // rows (1, 2), (3, 4), translation (5, 6); only column 3 is the translation, any other column outside 1..2
+  // addresses matrix column 2, and a row outside 1..2 row 2.
+  const gp_GTrsf2d aG(sample(), gp_XY(5.0, 6.0));
+  const int kCols[] = {1, 2, 3, 0, 4, -1, INT_MIN, INT_MAX};
+  for (const int aRow : kIndices)
+  {
+    for (const int aCol : kCols)
+    {
+      const double anExpected = aCol == 3 ? 4.0 + landing(aRow) : sampleEntry(aRow, aCol);
+      EXPECT_EQ(aG.Value(aRow, aCol), anExpected) << "(" << aRow << ", " << aCol << ")";
+      EXPECT_EQ(aG(aRow, aCol), anExpected) << "(" << aRow << ", " << aCol << ")";
+      gp_GTrsf2d aH = aG;
+      aH.SetValue(aRow, aCol, -1.0);
+      EXPECT_EQ(aH.Value(landing(aRow), aCol == 3 ? 3 : landing(aCol)), -1.0) << "(" << aRow << ", " << aCol << ")";
     }
   }
 }

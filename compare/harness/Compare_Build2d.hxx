@@ -15,6 +15,7 @@
 #include <gp_Ax22d.hxx>
 #include <gp_Ax2d.hxx>
 #include <gp_Dir2d.hxx>
+#include <gp_GTrsf2d.hxx>
 #include <gp_Mat2d.hxx>
 #include <gp_Pnt2d.hxx>
 #include <gp_Trsf.hxx>
@@ -444,6 +445,61 @@ inline gp_Trsf2d anyTrsf2d(cmp::In& in)
   return trsf2dOfKind(in, in.pick(kTrsf2dKinds));
 }
 
+//! General plane transformations: the identity, any gp_Trsf2d, a matrix and a translation, affinities,
+//! entries set one by one; then sometimes a new vectorial or translation part.
+inline gp_GTrsf2d gtrsf2d(cmp::In& in)
+{
+  gp_GTrsf2d aG;
+  switch (in.pick(7))
+  {
+  case 0:
+    break;
+  case 1:
+  case 2:
+    aG = gp_GTrsf2d(anyTrsf2d(in));
+    break;
+  case 3:
+  {
+    const gp_Mat2d aM = mat2d(in);
+    aG = gp_GTrsf2d(aM, xy(in));
+    break;
+  }
+  case 4:
+  {
+    const gp_Ax2d anA = ax2d(in);
+    aG.SetAffinity(anA, in.pick(3) == 0 ? in.ordinary() : in.real());
+    break;
+  }
+  case 5:
+  {
+    aG.SetTrsf2d(anyTrsf2d(in));
+    const int aCount = 1 + in.pick(3);
+    for (int i = 0; i < aCount; ++i)
+    {
+      const int aRow = 1 + in.pick(2);
+      const int aCol = 1 + in.pick(3);
+      aG.SetValue(aRow, aCol, in.real());
+    }
+    break;
+  }
+  default:
+    aG.SetTrsf2d(trsf2dOfCase(in));
+    break;
+  }
+  switch (in.pick(8))
+  {
+  case 0:
+    aG.SetVectorialPart(mat2d(in));
+    break;
+  case 1:
+    aG.SetTranslationPart(xy(in));
+    break;
+  default:
+    break;
+  }
+  return aG;
+}
+
 inline void emit(cmp::Out& out, const gp_XY& theV)
 {
   out.put(theV.X());
@@ -480,6 +536,22 @@ inline void emit(cmp::Out& out, const gp_Trsf2d& theT)
   emit(out, theT.HVectorialPart());
   emit(out, theT.TranslationPart());
 }
+//! The form, the matrix, the translation, and the four entries Value(i, j), which carry the hidden scale
+//! factor for every form but gp_Other.
+inline void emit(cmp::Out& out, const gp_GTrsf2d& theG)
+{
+  out.put(static_cast<int>(theG.Form()));
+  emit(out, theG.VectorialPart());
+  emit(out, theG.TranslationPart());
+  for (int i = 1; i <= 2; ++i)
+  {
+    for (int j = 1; j <= 2; ++j)
+    {
+      out.put(theG.Value(i, j));
+    }
+  }
+}
+
 //! Records theValue (anything emit() takes) as an input of the call: printed with a failure, not compared.
 template <class Value> void note(cmp::Out& out, const Value& theValue)
 {
