@@ -60,6 +60,14 @@ CMP_CASE_N(Standard, "Free(Standard_Address)", sizes, 200)
   out.put(false);
 }
 
+// The template overload for typed pointers: frees the block and nulls the caller's pointer.
+CMP_CASE_N(Standard, "Free(T*)", sizes, 200)
+{
+  double* aBlock = in.pick(4) == 0 ? nullptr : static_cast<double*>(Standard::Allocate(blockSize(in) + 8));
+  Standard::Free(aBlock);
+  out.put(aBlock == nullptr);
+}
+
 CMP_CASE_N(Standard, "Reallocate(Standard_Address, Standard_Size)", sizes, 200)
 {
   const Standard_Size aFirst = blockSize(in);

@@ -5,11 +5,8 @@
 #include "gp_TrsfForm.hxx"
 #include "gp_Mat.hxx"
 #include "gp_XYZ.hxx"
-// What OCCT's 4x4 matrix header (not part of this library yet) brings along.
-#include "Standard_IStream.hxx"
-#include <cstring>
 #if !defined(TKMATHLITE_LIGHT_HEADERS)
-#include <iterator>
+#include "NCollection_Mat4.hxx"
 #endif
 #include "Standard_ConstructionError.hxx"
 #include "Standard_OStream.hxx"

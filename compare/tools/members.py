@@ -19,6 +19,23 @@ NOT_API = re.compile(r"^(?:[A-Z][A-Z0-9]*_[A-Z0-9_]+|TKMathLite_\w*)\(")
 # Words that open a declaration which is no member function.
 NOT_MEMBERS = ("friend", "typedef", "using", "enum", "class", "struct", "template")
 
+# Macros of OCCT's headers that declare members, with the names of the members they declare (in the macro's
+# order): the GLSL-style swizzles of the NCollection vectors, e.g. NCOLLECTION_VEC_COMPONENTS_2D(x, y) declares
+# xy() const and yx() const.
+MEMBER_MACROS = {
+    "NCOLLECTION_VEC_COMPONENTS_2D": ((0, 1), (1, 0)),
+    "NCOLLECTION_VEC_COMPONENTS_3D": ((0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 1, 0), (2, 0, 1)),
+}
+
+
+def expand_member_macros(text):
+    """Replaces each use of a MEMBER_MACROS macro by declarations of the members it defines."""
+    def expand(match):
+        args = [arg.strip() for arg in match.group(2).split(",")]
+        return " ".join("%s() const;" % "".join(args[i] for i in order) for order in MEMBER_MACROS[match.group(1)])
+    pattern = r"\b(%s)\s*\(([^()]*)\)" % "|".join(MEMBER_MACROS)
+    return re.sub(pattern, expand, text)
+
 
 def strip_comments_and_directives(text):
     text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
@@ -113,8 +130,23 @@ def declarations(body):
     return items
 
 
-def member_id(decl):
+def strip_template_head(decl):
+    """A member template's declaration without its leading template<...> (however it is spaced)."""
+    match = re.match(r"^template\s*<", decl)
+    if not match:
+        return decl
+    return decl[matching(decl, match.end() - 1, "<", ">"):].strip()
+
+
+def member_id(decl, in_class=False):
     decl = re.sub(r"\s+", " ", decl).strip()
+    if in_class:
+        decl = strip_template_head(decl)
+    if decl.startswith("static_assert"):
+        return None
+    # a friend function defined in the class (a hidden free operator) is part of the class's API
+    if re.match(r"^friend\s+(?!class\b|struct\b)", decl):
+        decl = decl[len("friend"):].strip()
     decl = re.sub(r"^(Standard_NODISCARD|Standard_EXPORT|static|inline|virtual|explicit|constexpr|\s)+", "",
                   decl).strip()
     decl = re.sub(r"\b(Standard_NODISCARD|Standard_EXPORT|static|inline|virtual|explicit|constexpr)\b\s*", "",
@@ -123,9 +155,15 @@ def member_id(decl):
         return None
     # constructor initialiser lists: cut at the ')' closing the parameters
     match = re.search(r"(operator\s*(\(\)|[^\s(]+)|~?[A-Za-z_]\w*)\s*\(", decl)
-    if not match:
+    # a conversion operator ("operator const T*() const"): its name keeps the type, spaced as a declaration
+    conversion = re.search(r"\boperator\s+(?!new\b|delete\b)((?:const\s+)?[A-Za-z_][\w:]*\s*[*&]*)\s*\(", decl)
+    if conversion and (not match or conversion.start() <= match.start()):
+        match = conversion
+        name = "operator " + re.sub(r"\s*([*&])", r"\1", re.sub(r"\s+", " ", conversion.group(1).strip()))
+    elif not match:
         return None
-    name = re.sub(r"\s+", "", match.group(1))
+    else:
+        name = re.sub(r"\s+", "", match.group(1))
     if "::" in decl[: match.start()].split(" ")[-1] if decl[: match.start()] else False:
         return None
     open_at = decl.index("(", match.end() - 1)
@@ -140,15 +178,20 @@ def member_id(decl):
 
 
 def members_of(path):
-    text = strip_comments_and_directives(open(path, encoding="utf-8").read())
+    text = expand_member_macros(strip_comments_and_directives(open(path, encoding="utf-8").read()))
     owner = os.path.basename(path).rsplit(".", 1)[0]
     ids = []
-    # class bodies
+    # class bodies; a specialisation is named with its arguments (NCollection_Lerp<gp_Trsf>), a nested class
+    # after the class around it (NCollection_Array1::Iterator)
     spans = []
-    for match in re.finditer(r"\bclass\s+(\w+)\s*(:[^{;]*)?\{", text):
+    for match in re.finditer(r"\bclass\s+(\w+)\s*(<[^{;()]*>)?\s*(:[^{;]*)?\{", text):
         start = match.end() - 1
         end = matching(text, start, "{", "}")
-        spans.append((match.start(), end))
+        name = match.group(1) + re.sub(r"\s+", "", match.group(2) or "")
+        outer = [span for span in spans if span[0] < match.start() and match.start() < span[1]]
+        if outer:
+            name = outer[-1][2] + "::" + name
+        spans.append((match.start(), end, name))
         access = "private"
         for decl in declarations(text[start + 1: end - 1]):
             stripped = decl.strip()
@@ -158,12 +201,14 @@ def members_of(path):
                 continue
             if access != "public":
                 continue
-            member = member_id(stripped)
+            member = member_id(stripped, in_class=True)
             if member and not member.startswith("~"):
-                ids.append("%s::%s" % (match.group(1), member))
+                ids.append("%s::%s" % (name, member))
     # free functions at namespace scope, outside class bodies
     rest, last = "", 0
-    for begin, end in spans:
+    for begin, end, _ in spans:
+        if begin < last:  # a nested class, inside the body just cut out
+            continue
         rest += text[last:begin] + ";"
         last = end
     rest += text[last:]
