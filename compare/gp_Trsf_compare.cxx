@@ -17,6 +17,7 @@
 #include <gp_TrsfForm.hxx>
 #include <gp_Vec.hxx>
 #include <gp_XYZ.hxx>
+#include <NCollection_Mat4.hxx>
 
 CMP_SIDE_BEGIN
 
@@ -626,6 +627,27 @@ CMP_CASE(gp_Trsf, "Transforms(gp_XYZ) const", random)
   aT.Transforms(aP);
   emit(out, aP);
 }
+
+// The 4x4 matrix, in the two instantiations OCCT code uses (float for graphics, double), for every form; the
+// output matrix starts as anything (the identity form only resets it).
+template <typename T> static void getMat4(cmp::In& in, cmp::Out& out)
+{
+  const gp_Trsf aT = in.flag() ? trsfOfCase(in) : anyTrsf(in);
+  NCollection_Mat4<T> aMat;
+  for (int i = 0; i < 16; ++i)
+  {
+    aMat.ChangeData()[i] = static_cast<T>(in.real());
+  }
+  aT.GetMat4(aMat);
+  for (int i = 0; i < 16; ++i)
+  {
+    out.put(static_cast<double>(aMat.GetData()[i]));
+  }
+}
+
+CMP_CASE(gp_Trsf, "GetMat4(NCollection_Mat4<T>) const", double) { getMat4<double>(in, out); }
+
+CMP_CASE(gp_Trsf, "GetMat4(NCollection_Mat4<T>) const", float) { getMat4<float>(in, out); }
 
 CMP_CASE_N(gp_Trsf, "DumpJson(Standard_OStream, Standard_Integer) const", streams, 600)
 {

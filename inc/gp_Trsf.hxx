@@ -15,6 +15,8 @@
 
 TKMATHLITE_NS_BEGIN
 
+// In the light mode NCollection_Mat4.hxx is not included: GetMat4 needs it only where it is called.
+template <typename Element_t> class NCollection_Mat4;
 class gp_Ax1;
 class gp_Ax2;
 class gp_Ax3;
@@ -172,6 +174,33 @@ public:
 
   //! Applies the map to theCoord in place.
   void Transforms(gp_XYZ& theCoord) const;
+
+  //! The 4x4 matrix of the map converted to T: rows 0..2 are Value(row, 1..4), the last row is 0 0 0 1; the
+  //! identity form gives the identity matrix whatever M, t and s hold.
+  template <class T> TKMATHLITE_CHECKED_INLINE void GetMat4(NCollection_Mat4<T>& theMat) const
+  {
+    if (myForm == gp_Identity)
+    {
+      theMat.InitIdentity();
+      return;
+    }
+    theMat.SetValue(0, 0, static_cast<T>(Value(1, 1)));
+    theMat.SetValue(0, 1, static_cast<T>(Value(1, 2)));
+    theMat.SetValue(0, 2, static_cast<T>(Value(1, 3)));
+    theMat.SetValue(0, 3, static_cast<T>(Value(1, 4)));
+    theMat.SetValue(1, 0, static_cast<T>(Value(2, 1)));
+    theMat.SetValue(1, 1, static_cast<T>(Value(2, 2)));
+    theMat.SetValue(1, 2, static_cast<T>(Value(2, 3)));
+    theMat.SetValue(1, 3, static_cast<T>(Value(2, 4)));
+    theMat.SetValue(2, 0, static_cast<T>(Value(3, 1)));
+    theMat.SetValue(2, 1, static_cast<T>(Value(3, 2)));
+    theMat.SetValue(2, 2, static_cast<T>(Value(3, 3)));
+    theMat.SetValue(2, 3, static_cast<T>(Value(3, 4)));
+    theMat.SetValue(3, 0, static_cast<T>(0));
+    theMat.SetValue(3, 1, static_cast<T>(0));
+    theMat.SetValue(3, 2, static_cast<T>(0));
+    theMat.SetValue(3, 3, static_cast<T>(1));
+  }
 
   //! Writes "Location", "Matrix" (M row by row), "shape" and "scale" as JSON fields with the stream's
   //! own number format; theDepth is ignored.

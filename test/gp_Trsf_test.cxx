@@ -1,6 +1,7 @@
 // TKMath-lite: first-principles unit tests of gp_Trsf (no OCCT involved).
 #include <gtest/gtest.h>
 
+#include "NCollection_Mat4.hxx"
 #include "gp_Ax1.hxx"
 #include "gp_Ax2.hxx"
 #include "gp_Ax3.hxx"
@@ -541,4 +542,31 @@ TEST(gp_Trsf, DumpJsonIntoStringStreamAndBack)
   Standard_Integer aBadPos = 1;
   EXPECT_FALSE(aRead.InitFromJson(aBad, aBadPos));
   EXPECT_EQ(1, aBadPos);
+}
+
+TEST(gp_Trsf, GetMat4IsTheScaledMatrixAndTranslation)
+{
+  gp_Trsf aT;
+  aT.SetScale(gp_Pnt(1.0, 0.0, 0.0), 2.0); // x -> 2x - (1, 0, 0)
+  NCollection_Mat4<double> aMat = NCollection_Mat4<double>::Zero();
+  aT.GetMat4(aMat);
+  EXPECT_SAME_BITS(2.0, aMat.GetValue(0, 0));
+  EXPECT_SAME_BITS(2.0, aMat.GetValue(2, 2));
+  EXPECT_SAME_BITS(-1.0, aMat.GetValue(0, 3));
+  EXPECT_SAME_BITS(0.0, aMat.GetValue(3, 0));
+  EXPECT_SAME_BITS(1.0, aMat.GetValue(3, 3));
+  NCollection_Mat4<float> aFloats = NCollection_Mat4<float>::Zero();
+  aT.GetMat4(aFloats);
+  EXPECT_EQ(-1.0f, aFloats.GetValue(0, 3));
+}
+
+TEST(gp_Trsf, GetMat4OfTheIdentityFormIsTheIdentity)
+{
+  // the form alone decides: an identity-tagged map with a translation still gives the identity matrix
+  gp_Trsf aT;
+  aT.SetTranslation(gp_Vec(1.0, 2.0, 3.0));
+  aT.SetForm(gp_Identity);
+  NCollection_Mat4<double> aMat = NCollection_Mat4<double>::Zero();
+  aT.GetMat4(aMat);
+  EXPECT_TRUE(aMat.IsIdentity());
 }
