@@ -10,6 +10,10 @@
 #include <gp_Torus.hxx>
 #include <gp_Trsf.hxx>
 #include <gp_Vec.hxx>
+#include <Standard_DimensionError.hxx>
+#include <TColStd_Array1OfReal.hxx>
+
+#include <climits>
 
 CMP_SIDE_BEGIN
 
@@ -256,6 +260,41 @@ CMP_CASE(gp_Torus, "Translated(gp_Pnt, gp_Pnt) const", random)
   const gp_Pnt aFrom = pnt(in);
   const gp_Pnt aTo = pnt(in);
   emit(out, aTorus.Translated(aFrom, aTo));
+}
+
+CMP_CASE(gp_Torus, "Coefficients(TColStd_Array1OfReal) const", random)
+{
+  // Arrays of 35 values from various lower bounds, longer ones (the rest must stay untouched), shorter
+  // ones and the empty default array (Standard_DimensionError, nothing written).
+  const gp_Torus aTorus = torus(in);
+  static const int kLowers[] = {1, 0, -7, 100, INT_MIN / 2};
+  static const int kLengths[] = {35, 35, 35, 36, 40, 34, 1};
+  const int aLower = kLowers[in.pick(5)];
+  const int aLength = kLengths[in.pick(7)];
+  TColStd_Array1OfReal aDefault;
+  TColStd_Array1OfReal aSized(aLower, aLower + aLength - 1);
+  TColStd_Array1OfReal& aCoef = in.pick(12) == 0 ? aDefault : aSized;
+  for (int i = aCoef.Lower(); i <= aCoef.Upper(); ++i)
+  {
+    aCoef(i) = -12345.0;
+  }
+  out.put(aCoef.Length());
+  try
+  {
+    aTorus.Coefficients(aCoef);
+  }
+  catch (const Standard_Failure&)
+  {
+    for (int i = aCoef.Lower(); i <= aCoef.Upper(); ++i)
+    {
+      out.put(aCoef(i));
+    }
+    throw;
+  }
+  for (int i = aCoef.Lower(); i <= aCoef.Upper(); ++i)
+  {
+    out.put(aCoef(i));
+  }
 }
 
 CMP_SIDE_END

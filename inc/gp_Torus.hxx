@@ -5,6 +5,8 @@
 #include "gp_Ax1.hxx"
 #include "gp_Ax3.hxx"
 #include "Standard_ConstructionError.hxx"
+#include "Standard_DimensionError.hxx"
+#include "TColStd_Array1OfReal.hxx"
 
 TKMATHLITE_NS_BEGIN
 
@@ -70,6 +72,10 @@ public:
 
   //! The main axis.
   const gp_Ax1& Axis() const { return pos.Axis(); }
+
+  //! The 35 coefficients of the quartic implicit equation in absolute coordinates, written from
+  //! theCoef.Lower() on. Standard_DimensionError when theCoef holds fewer than 35 values.
+  Standard_EXPORT void Coefficients(TColStd_Array1OfReal& theCoef) const;
 
   //! The centre.
   const gp_Pnt& Location() const { return pos.Location(); }
