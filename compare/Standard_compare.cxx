@@ -136,7 +136,7 @@ CMP_CASE_N(Standard, "Free(Standard_Address)", sizes, 200)
   out.put(false);
 }
 
-CMP_CASE_N(Standard, "Free(Standard_Address)", template_nulls_pointer, 40)
+CMP_CASE_N(Standard, "Free(T*)", template_nulls_pointer, 40)
 {
   // the template overload frees through the typed pointer and nulls it; a pointer to const is taken too
   const Standard_Size aSize = blockSize(in);
