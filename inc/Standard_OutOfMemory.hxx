@@ -12,7 +12,7 @@
 #else
 #define Standard_OutOfMemory_Raise_if(CONDITION, MESSAGE)                                                              \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_OutOfMemory>(MESSAGE);
+    throw Standard_OutOfMemory(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

@@ -12,7 +12,7 @@
 #else
 #define Standard_ProgramError_Raise_if(CONDITION, MESSAGE)                                                             \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_ProgramError>(MESSAGE);
+    throw Standard_ProgramError(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

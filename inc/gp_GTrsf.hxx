@@ -321,7 +321,7 @@ TKMATHLITE_CHECKED_INLINE gp_Trsf gp_GTrsf::Trsf() const
 {
   if (Form() == gp_Other)
   {
-    TKMathLite_ThrowFailure<Standard_ConstructionError>("gp_GTrsf::Trsf() - the form gp_Other is not a similarity");
+    throw Standard_ConstructionError("gp_GTrsf::Trsf() - the form gp_Other is not a similarity");
   }
   gp_Trsf aSimilarity;
   aSimilarity.myForm = myForm;
