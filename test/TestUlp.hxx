@@ -105,6 +105,24 @@ testing::AssertionResult nearQuat(const TheQuaternion& theExpected, const TheQua
   }
   return testing::AssertionSuccess();
 }
+//! Success when the four components X, Y, Z, W are the same bits (the sign of zero included; any NaN matches
+//! any NaN), for anything with those accessors (gp_Quaternion); the message names the first that differs.
+template <class TheQuaternion>
+testing::AssertionResult sameQuat(const TheQuaternion& theExpected, const TheQuaternion& theActual)
+{
+  const double anExpected[4] = {theExpected.X(), theExpected.Y(), theExpected.Z(), theExpected.W()};
+  const double anActual[4] = {theActual.X(), theActual.Y(), theActual.Z(), theActual.W()};
+  for (int aC = 0; aC < 4; ++aC)
+  {
+    const testing::AssertionResult aResult = sameBits(anExpected[aC], anActual[aC]);
+    if (!aResult)
+    {
+      return testing::AssertionFailure() << "component "
+                                         << "xyzw"[aC] << ": " << aResult.message();
+    }
+  }
+  return testing::AssertionSuccess();
+}
 } // namespace tkml_test
 
 //! Bit-exact equality of two doubles, with hex values and the ULP distance on failure.

@@ -4,9 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 
 namespace
@@ -18,40 +19,6 @@ const double kHalfRootTwo = std::sqrt(0.5);
 // asserted, and this bound only says what a value means.
 const double kNlerpTol = 4.0 * DBL_EPSILON;
 
-::testing::AssertionResult nearQ(const gp_Quaternion& theE, const gp_Quaternion& theA, const double theTol)
-{
-  const double aE[4] = {theE.X(), theE.Y(), theE.Z(), theE.W()};
-  const double aA[4] = {theA.X(), theA.Y(), theA.Z(), theA.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (!(std::fabs(aE[aC] - aA[aC]) <= theTol))
-    {
-      char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a (tolerance %a)", "xyzw"[aC], aE[aC], aA[aC],
-                    theTol);
-      return ::testing::AssertionFailure() << aMsg;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
-//! The same four components, bit for bit (the sign of zero included).
-::testing::AssertionResult sameQ(const gp_Quaternion& theE, const gp_Quaternion& theA)
-{
-  const double aE[4] = {theE.X(), theE.Y(), theE.Z(), theE.W()};
-  const double aA[4] = {theA.X(), theA.Y(), theA.Z(), theA.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (std::memcmp(&aE[aC], &aA[aC], sizeof(double)) != 0)
-    {
-      char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a", "xyzw"[aC], aE[aC], aA[aC]);
-      return ::testing::AssertionFailure() << aMsg;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
 } // namespace
 
 TEST(gp_QuaternionNLerpTest, LinearBlendIsNotNormalized)
@@ -59,27 +26,28 @@ TEST(gp_QuaternionNLerpTest, LinearBlendIsNotNormalized)
   const gp_Quaternion aStart;
   const gp_Quaternion anEnd(1, 0, 0, 0);
   const gp_Quaternion aMid = gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.5);
-  EXPECT_TRUE(sameQ(gp_Quaternion(0.5, 0, 0, 0.5), aMid));
+  EXPECT_TRUE(tkml_test::sameQuat(gp_Quaternion(0.5, 0, 0, 0.5), aMid));
   // Between ends a quarter of a 4D circle apart the norm dips to sqrt(2)/2, its lowest value: sqrt(0.25 + 0.25).
   const double aNorm = aMid.Norm();
   EXPECT_EQ(0, std::memcmp(&aNorm, &kHalfRootTwo, sizeof(double)));
-  EXPECT_TRUE(sameQ(aStart, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.0)));
-  EXPECT_TRUE(sameQ(anEnd, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 1.0)));
+  EXPECT_TRUE(tkml_test::sameQuat(aStart, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.0)));
+  EXPECT_TRUE(tkml_test::sameQuat(anEnd, gp_QuaternionNLerp::Interpolate(aStart, anEnd, 1.0)));
 }
 
 TEST(gp_QuaternionNLerpTest, EndsAreNormalizedAndTheShorterSideIsTaken)
 {
   const gp_Quaternion aStart(0, 0, 0, 4);
   const gp_Quaternion anEnd(0, -3, 0, 0); // normalized to -j (3 times 1/3 ties to 1), dot with start 0: kept
-  EXPECT_TRUE(sameQ(gp_Quaternion(0, -0.25, 0, 0.75), gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.25)));
+  EXPECT_TRUE(
+      tkml_test::sameQuat(gp_Quaternion(0, -0.25, 0, 0.75), gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.25)));
 
   // A negative dot flips the end to (-0.6, 0, 0, 0.8): the same rotation, on the near side.
   const gp_Quaternion aFar(0.6, 0, 0, -0.8);
   const gp_Quaternion aMid = gp_QuaternionNLerp::Interpolate(gp_Quaternion(), aFar, 0.5);
   // start + (near end - start) / 2, with the end as Normalized() rounds it
   const gp_Quaternion aNearEnd = -aFar.Normalized();
-  EXPECT_TRUE(sameQ(gp_Quaternion() + (aNearEnd - gp_Quaternion()) * 0.5, aMid));
-  EXPECT_TRUE(nearQ(gp_Quaternion(-0.3, 0, 0, 0.9), aMid, kNlerpTol)); // and that is (-0.3, 0, 0, 0.9)
+  EXPECT_TRUE(tkml_test::sameQuat(gp_Quaternion() + (aNearEnd - gp_Quaternion()) * 0.5, aMid));
+  EXPECT_TRUE(tkml_test::nearQuat(gp_Quaternion(-0.3, 0, 0, 0.9), aMid, kNlerpTol)); // and that is (-0.3, 0, 0, 0.9)
 }
 
 TEST(gp_QuaternionNLerpTest, ToolFormsAgree)
@@ -94,9 +62,9 @@ TEST(gp_QuaternionNLerpTest, ToolFormsAgree)
   aTool.Interpolate(0.3, aR1);
   aLater.Interpolate(0.3, aR2);
   aUnit.Interpolate(0.3, aR3);
-  EXPECT_TRUE(sameQ(gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.3), aR1));
-  EXPECT_TRUE(sameQ(aR1, aR2));
-  EXPECT_TRUE(sameQ(aR1, aR3));
+  EXPECT_TRUE(tkml_test::sameQuat(gp_QuaternionNLerp::Interpolate(aStart, anEnd, 0.3), aR1));
+  EXPECT_TRUE(tkml_test::sameQuat(aR1, aR2));
+  EXPECT_TRUE(tkml_test::sameQuat(aR1, aR3));
 }
 
 TEST(gp_QuaternionNLerpTest, DefaultToolHoldsTwoIdentities)
@@ -105,5 +73,5 @@ TEST(gp_QuaternionNLerpTest, DefaultToolHoldsTwoIdentities)
   const gp_QuaternionNLerp aTool;
   gp_Quaternion aResult;
   aTool.Interpolate(0.25, aResult);
-  EXPECT_TRUE(sameQ(gp_Quaternion(0, 0, 0, 1.25), aResult));
+  EXPECT_TRUE(tkml_test::sameQuat(gp_Quaternion(0, 0, 0, 1.25), aResult));
 }

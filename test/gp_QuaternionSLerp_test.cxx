@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "TestUlp.hxx"
+
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 
 namespace
 {
@@ -19,41 +19,7 @@ const double kSlerpTol = 8.0 * DBL_EPSILON;
 // The tool caps the cosine of the arc at this value (so sin(omega) never vanishes).
 const double kCapCos = 0.9999;
 
-::testing::AssertionResult nearQ(const gp_Quaternion& theE, const gp_Quaternion& theA, const double theTol)
-{
-  const double aE[4] = {theE.X(), theE.Y(), theE.Z(), theE.W()};
-  const double aA[4] = {theA.X(), theA.Y(), theA.Z(), theA.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (!(std::fabs(aE[aC] - aA[aC]) <= theTol))
-    {
-      char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a (tolerance %a)", "xyzw"[aC], aE[aC], aA[aC],
-                    theTol);
-      return ::testing::AssertionFailure() << aMsg;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
 gp_Quaternion aboutZ(const double theAngle) { return gp_Quaternion(gp_Vec(0, 0, 1), theAngle); }
-
-//! The same four components, bit for bit (the sign of zero included).
-::testing::AssertionResult sameQ(const gp_Quaternion& theE, const gp_Quaternion& theA)
-{
-  const double aE[4] = {theE.X(), theE.Y(), theE.Z(), theE.W()};
-  const double aA[4] = {theA.X(), theA.Y(), theA.Z(), theA.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    if (std::memcmp(&aE[aC], &aA[aC], sizeof(double)) != 0)
-    {
-      char aMsg[256];
-      std::snprintf(aMsg, sizeof(aMsg), "component %c: expected %a, got %a", "xyzw"[aC], aE[aC], aA[aC]);
-      return ::testing::AssertionFailure() << aMsg;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
 
 //! The interpolation as the header computes it: normalized ends, the end negated for a negative cosine, the
 //! cosine capped, omega = acos, both ends over sin(omega), then start sin((1 - t) omega) + end sin(t omega).
@@ -86,12 +52,15 @@ TEST(gp_QuaternionSLerpTest, EndsAndMidpointOfAQuarterTurn)
   const gp_Quaternion anEnd = aboutZ(M_PI_2);
   for (const double aT : {0.0, 0.25, 0.5, 1.0})
   {
-    EXPECT_TRUE(sameQ(documentedSlerp(aStart, anEnd, aT), gp_QuaternionSLerp::Interpolate(aStart, anEnd, aT))) << aT;
+    EXPECT_TRUE(
+        tkml_test::sameQuat(documentedSlerp(aStart, anEnd, aT), gp_QuaternionSLerp::Interpolate(aStart, anEnd, aT)))
+        << aT;
   }
-  EXPECT_TRUE(nearQ(aStart, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.0), kSlerpTol));
-  EXPECT_TRUE(nearQ(anEnd, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 1.0), kSlerpTol));
-  EXPECT_TRUE(nearQ(aboutZ(M_PI_4), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), kSlerpTol));
-  EXPECT_TRUE(nearQ(aboutZ(M_PI_2 * 0.25), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.25), kSlerpTol));
+  EXPECT_TRUE(tkml_test::nearQuat(aStart, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.0), kSlerpTol));
+  EXPECT_TRUE(tkml_test::nearQuat(anEnd, gp_QuaternionSLerp::Interpolate(aStart, anEnd, 1.0), kSlerpTol));
+  EXPECT_TRUE(tkml_test::nearQuat(aboutZ(M_PI_4), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), kSlerpTol));
+  EXPECT_TRUE(
+      tkml_test::nearQuat(aboutZ(M_PI_2 * 0.25), gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.25), kSlerpTol));
 }
 
 TEST(gp_QuaternionSLerpTest, ToolMatchesStaticFormAndNormalizesEnds)
@@ -101,20 +70,20 @@ TEST(gp_QuaternionSLerpTest, ToolMatchesStaticFormAndNormalizesEnds)
   const gp_QuaternionSLerp aTool(aStart, anEnd);
   gp_Quaternion aResult;
   aTool.Interpolate(0.5, aResult);
-  EXPECT_TRUE(sameQ(gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), aResult));
-  EXPECT_TRUE(sameQ(documentedSlerp(aStart, anEnd, 0.5), aResult));
-  EXPECT_TRUE(nearQ(aboutZ(0.6), aResult, kSlerpTol)); // and that is the turn by 0.6
+  EXPECT_TRUE(tkml_test::sameQuat(gp_QuaternionSLerp::Interpolate(aStart, anEnd, 0.5), aResult));
+  EXPECT_TRUE(tkml_test::sameQuat(documentedSlerp(aStart, anEnd, 0.5), aResult));
+  EXPECT_TRUE(tkml_test::nearQuat(aboutZ(0.6), aResult, kSlerpTol)); // and that is the turn by 0.6
 
   gp_QuaternionSLerp aLater;
   aLater.Init(aStart, anEnd);
   gp_Quaternion aLaterResult;
   aLater.Interpolate(0.5, aLaterResult);
-  EXPECT_TRUE(sameQ(aResult, aLaterResult));
+  EXPECT_TRUE(tkml_test::sameQuat(aResult, aLaterResult));
 
   gp_QuaternionSLerp aUnit;
   aUnit.InitFromUnit(aStart.Normalized(), anEnd.Normalized());
   aUnit.Interpolate(0.5, aLaterResult);
-  EXPECT_TRUE(sameQ(aResult, aLaterResult));
+  EXPECT_TRUE(tkml_test::sameQuat(aResult, aLaterResult));
 }
 
 TEST(gp_QuaternionSLerpTest, TakesTheShorterArc)
@@ -122,8 +91,8 @@ TEST(gp_QuaternionSLerpTest, TakesTheShorterArc)
   // -end is the same rotation; the shorter way from the identity to a 0.8 turn is the direct one.
   const gp_Quaternion anEnd = aboutZ(0.8).Negated();
   const gp_Quaternion aMid = gp_QuaternionSLerp::Interpolate(gp_Quaternion(), anEnd, 0.5);
-  EXPECT_TRUE(sameQ(documentedSlerp(gp_Quaternion(), anEnd, 0.5), aMid));
-  EXPECT_TRUE(nearQ(aboutZ(0.4), aMid, kSlerpTol)); // and that is the turn by 0.4
+  EXPECT_TRUE(tkml_test::sameQuat(documentedSlerp(gp_Quaternion(), anEnd, 0.5), aMid));
+  EXPECT_TRUE(tkml_test::nearQuat(aboutZ(0.4), aMid, kSlerpTol)); // and that is the turn by 0.4
 }
 
 TEST(gp_QuaternionSLerpTest, CloseEndsUseTheCappedCosine)
@@ -133,8 +102,9 @@ TEST(gp_QuaternionSLerpTest, CloseEndsUseTheCappedCosine)
   const double anOmega = std::acos(kCapCos);
   const double aHalf = (1.0 * (1.0 / std::sin(anOmega))) * std::sin((1.0 - 0.5) * anOmega);
   const gp_Quaternion aMid = gp_QuaternionSLerp::Interpolate(gp_Quaternion(), gp_Quaternion(), 0.5);
-  EXPECT_TRUE(sameQ(gp_Quaternion(0, 0, 0, aHalf + aHalf), aMid));
-  EXPECT_TRUE(nearQ(gp_Quaternion(0, 0, 0, 1.0 / std::cos(0.5 * anOmega)), aMid, kSlerpTol)); // 1 / cos, up to rounding
+  EXPECT_TRUE(tkml_test::sameQuat(gp_Quaternion(0, 0, 0, aHalf + aHalf), aMid));
+  EXPECT_TRUE(tkml_test::nearQuat(gp_Quaternion(0, 0, 0, 1.0 / std::cos(0.5 * anOmega)), aMid,
+                                  kSlerpTol)); // 1 / cos, up to rounding
   EXPECT_GT(aMid.W(), 1.0);
 }
 

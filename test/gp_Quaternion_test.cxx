@@ -36,6 +36,7 @@ const double kEulerTol = 16.0 * DBL_EPSILON;
 }
 
 using tkml_test::nearQuat;
+using tkml_test::sameQuat;
 
 //! The same rotation: equal up to the overall sign (q and -q rotate alike).
 ::testing::AssertionResult sameRotation(const gp_Quaternion& theExpected, const gp_Quaternion& theActual,
@@ -46,23 +47,6 @@ using tkml_test::nearQuat;
     return ::testing::AssertionSuccess();
   }
   return nearQuat(theExpected.Negated(), theActual, theTol);
-}
-
-//! The same four components, bit for bit (the sign of zero included; any NaN matches any NaN).
-::testing::AssertionResult sameQuat(const gp_Quaternion& theExpected, const gp_Quaternion& theActual)
-{
-  const double anExpected[4] = {theExpected.X(), theExpected.Y(), theExpected.Z(), theExpected.W()};
-  const double anActual[4] = {theActual.X(), theActual.Y(), theActual.Z(), theActual.W()};
-  for (int aC = 0; aC < 4; ++aC)
-  {
-    const ::testing::AssertionResult aSame = tkml_test::sameBits(anExpected[aC], anActual[aC]);
-    if (!aSame)
-    {
-      return ::testing::AssertionFailure() << "component "
-                                           << "xyzw"[aC] << ": " << aSame.message();
-    }
-  }
-  return ::testing::AssertionSuccess();
 }
 
 //! gp_Quaternion::GetMatrix as documented: s = 2 / |q|^2, then the products and the nine sums.
