@@ -1,5 +1,5 @@
-// TKMath-lite comparison suite: builders and emitters of the 2D curves (gp_Lin2d, gp_Circ2d), for their
-// comparison cases.
+// TKMath-lite comparison suite: builders and emitters of the 2D curves (gp_Lin2d, gp_Circ2d, gp_Elips2d, gp_Hypr2d),
+// for their comparison cases.
 //
 // Compiled once per side like Compare_Build2d.hxx: the builders use only constructors and setters (and the
 // mirrors and transformations of gp_Ax22d, for frames whose directions are no longer exactly unit or
@@ -17,6 +17,8 @@
 #include <limits>
 
 #include <gp_Circ2d.hxx>
+#include <gp_Elips2d.hxx>
+#include <gp_Hypr2d.hxx>
 #include <gp_Lin2d.hxx>
 
 namespace CMP_SIDE_NS
@@ -146,6 +148,100 @@ inline gp_Circ2d circ2d(cmp::In& in)
   }
 }
 
+//! Two radii for an ellipse: in order mostly, equal (a circle), a null minor radius (a segment), both
+//! null, tiny ones whose squares fall below gp::Resolution(), or as drawn (then out of order may throw).
+inline void ellipseRadii(cmp::In& in, double& theMajor, double& theMinor)
+{
+  theMajor = cmp::builtRadius(in);
+  theMinor = cmp::builtRadius(in);
+  switch (in.pick(10))
+  {
+  case 0:
+    break;
+  case 1:
+    theMinor = theMajor;
+    break;
+  case 2:
+    theMinor = 0.0;
+    break;
+  case 3:
+    theMajor = 0.0;
+    theMinor = 0.0;
+    break;
+  case 4:
+    theMajor = 1e-155 * (1.0 + in.unitInterval());
+    theMinor = in.flag() ? 1e-156 : 0.0;
+    break;
+  default:
+    if (theMinor > theMajor)
+    {
+      const double aSwap = theMajor;
+      theMajor = theMinor;
+      theMinor = aSwap;
+    }
+    break;
+  }
+}
+
+inline gp_Elips2d elips2d(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Elips2d();
+  }
+  double aMajor = 0.0, aMinor = 0.0;
+  ellipseRadii(in, aMajor, aMinor);
+  if (in.pick(3) == 0)
+  {
+    const gp_Ax2d anAxis = ax2d(in);
+    return gp_Elips2d(anAxis, aMajor, aMinor, in.flag());
+  }
+  const gp_Ax22d aFrame = curveFrame(in);
+  return gp_Elips2d(aFrame, aMajor, aMinor);
+}
+
+//! Two radii for a hyperbola: any non-negative draws, in either order, equal, one or both null, or tiny.
+inline void hyperbolaRadii(cmp::In& in, double& theMajor, double& theMinor)
+{
+  theMajor = cmp::builtRadius(in);
+  theMinor = cmp::builtRadius(in);
+  switch (in.pick(10))
+  {
+  case 0:
+    theMinor = theMajor;
+    break;
+  case 1:
+    theMinor = 0.0;
+    break;
+  case 2:
+    theMajor = 0.0;
+    break;
+  case 3:
+    theMajor = 1e-155 * (1.0 + in.unitInterval());
+    theMinor = in.flag() ? 1e-156 : 0.0;
+    break;
+  default:
+    break;
+  }
+}
+
+inline gp_Hypr2d hypr2d(cmp::In& in)
+{
+  if (in.pick(12) == 0)
+  {
+    return gp_Hypr2d();
+  }
+  double aMajor = 0.0, aMinor = 0.0;
+  hyperbolaRadii(in, aMajor, aMinor);
+  if (in.pick(3) == 0)
+  {
+    const gp_Ax2d anAxis = ax2d(in);
+    return gp_Hypr2d(anAxis, aMajor, aMinor, in.flag());
+  }
+  const gp_Ax22d aFrame = curveFrame(in);
+  return gp_Hypr2d(aFrame, aMajor, aMinor);
+}
+
 //! The point of the frame theFrame at local coordinates (theU, theV), written out so that both sides
 //! compute the same bits from the same frame.
 inline gp_Pnt2d framePoint(const gp_Ax22d& theFrame, const double theU, const double theV)
@@ -267,6 +363,18 @@ inline void emit(cmp::Out& out, const gp_Circ2d& theC)
 {
   emit(out, theC.Position());
   out.put(theC.Radius());
+}
+inline void emit(cmp::Out& out, const gp_Elips2d& theE)
+{
+  emit(out, theE.Axis());
+  out.put(theE.MajorRadius());
+  out.put(theE.MinorRadius());
+}
+inline void emit(cmp::Out& out, const gp_Hypr2d& theH)
+{
+  emit(out, theH.Axis());
+  out.put(theH.MajorRadius());
+  out.put(theH.MinorRadius());
 }
 
 //! The six coefficients of a conic's implicit equation, each written to its own variable.
