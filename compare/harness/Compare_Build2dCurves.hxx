@@ -1,5 +1,5 @@
-// TKMath-lite comparison suite: builders and emitters of the 2D curves (gp_Lin2d, gp_Circ2d, gp_Elips2d, gp_Hypr2d),
-// for their comparison cases.
+// TKMath-lite comparison suite: builders and emitters of the 2D curves (gp_Lin2d, gp_Circ2d, gp_Elips2d,
+// gp_Hypr2d, gp_Parab2d), for their comparison cases.
 //
 // Compiled once per side like Compare_Build2d.hxx: the builders use only constructors and setters (and the
 // mirrors and transformations of gp_Ax22d, for frames whose directions are no longer exactly unit or
@@ -20,6 +20,7 @@
 #include <gp_Elips2d.hxx>
 #include <gp_Hypr2d.hxx>
 #include <gp_Lin2d.hxx>
+#include <gp_Parab2d.hxx>
 
 namespace CMP_SIDE_NS
 {
@@ -242,6 +243,62 @@ inline gp_Hypr2d hypr2d(cmp::In& in)
   return gp_Hypr2d(aFrame, aMajor, aMinor);
 }
 
+//! A focus for a parabola of directrix theD: a draw, on the directrix (its location or further along it),
+//! a hair off it, or far off it (whose squared distance overflows).
+inline gp_Pnt2d focusFor(cmp::In& in, const gp_Ax2d& theD)
+{
+  const gp_Pnt2d& aL = theD.Location();
+  const gp_Dir2d& aD = theD.Direction();
+  switch (in.pick(8))
+  {
+  case 0:
+    return aL;
+  case 1:
+  {
+    const double t = in.real();
+    return gp_Pnt2d(aL.X() + t * aD.X(), aL.Y() + t * aD.Y());
+  }
+  case 2:
+  {
+    const double anOffset = in.flag() ? 1e-300 : 1e-12;
+    return gp_Pnt2d(aL.X() - anOffset * aD.Y(), aL.Y() + anOffset * aD.X());
+  }
+  case 3:
+    return gp_Pnt2d(aL.X() + (in.flag() ? 1e300 : -1e300), aL.Y() + 1e300);
+  default:
+    return pnt2d(in);
+  }
+}
+
+inline gp_Parab2d parab2d(cmp::In& in)
+{
+  switch (in.pick(12))
+  {
+  case 0:
+    return gp_Parab2d();
+  case 1:
+  case 2:
+  case 3:
+  {
+    const gp_Ax2d aDirectrix = ax2d(in);
+    const gp_Pnt2d aFocus = focusFor(in, aDirectrix);
+    return gp_Parab2d(aDirectrix, aFocus, in.flag());
+  }
+  case 4:
+  case 5:
+  {
+    const gp_Ax2d anAxis = ax2d(in);
+    const double aFocal = cmp::builtRadius(in);
+    return gp_Parab2d(anAxis, aFocal, in.flag());
+  }
+  default:
+  {
+    const gp_Ax22d aFrame = curveFrame(in);
+    return gp_Parab2d(aFrame, cmp::builtRadius(in));
+  }
+  }
+}
+
 //! The point of the frame theFrame at local coordinates (theU, theV), written out so that both sides
 //! compute the same bits from the same frame.
 inline gp_Pnt2d framePoint(const gp_Ax22d& theFrame, const double theU, const double theV)
@@ -375,6 +432,11 @@ inline void emit(cmp::Out& out, const gp_Hypr2d& theH)
   emit(out, theH.Axis());
   out.put(theH.MajorRadius());
   out.put(theH.MinorRadius());
+}
+inline void emit(cmp::Out& out, const gp_Parab2d& theP)
+{
+  emit(out, theP.Axis());
+  out.put(theP.Focal());
 }
 
 //! The six coefficients of a conic's implicit equation, each written to its own variable.
