@@ -266,6 +266,15 @@ CMP_CASE_N(Standard, "FreeAligned(Standard_Address)", sizes, 100)
   }
 }
 
+// The template overload for typed pointers: frees the aligned block (or nothing) and nulls the caller's pointer.
+CMP_CASE_N(Standard, "FreeAligned(T*)", sizes, 100)
+{
+  double* aValues =
+      in.pick(4) == 0 ? nullptr : static_cast<double*>(Standard::AllocateAligned(blockSize(in), alignment(in)));
+  Standard::FreeAligned(aValues);
+  out.put(aValues == nullptr);
+}
+
 CMP_CASE_N(Standard, "Purge()", constant, 4)
 {
   // the raw allocator keeps no free list: nothing to purge, 0 on both sides

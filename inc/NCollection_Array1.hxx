@@ -3,6 +3,7 @@
 #define TKMathLite_NCollection_Array1_hxx
 
 #include "Standard_DimensionMismatch.hxx"
+#include "Standard_OutOfMemory.hxx"
 #include "Standard_OutOfRange.hxx"
 
 #include "NCollection_DefineAlloc.hxx"

@@ -6,6 +6,7 @@
 #include <iterator>
 // What OCCT's assertion header (not part of this library) brings along.
 #include "Standard_Failure.hxx"
+#include "Standard_ProgramError.hxx"
 #include "Standard_DefineException.hxx"
 #include "Standard_Integer.hxx"
 
