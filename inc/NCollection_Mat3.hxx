@@ -347,7 +347,7 @@ public:
     NCollection_Mat3 anInverse;
     if (!Inverted(anInverse))
     {
-      TKMathLite_ThrowFailure<Standard_ConstructionError>("NCollection_Mat3::Inverted(): the determinant is 0");
+      throw Standard_ConstructionError("NCollection_Mat3::Inverted(): the determinant is 0");
     }
     return anInverse;
   }

@@ -414,7 +414,7 @@ public:
     NCollection_Mat4 anInverse;
     if (!Inverted(anInverse))
     {
-      TKMathLite_ThrowFailure<Standard_ConstructionError>("NCollection_Mat4::Inverted(): the determinant is 0");
+      throw Standard_ConstructionError("NCollection_Mat4::Inverted(): the determinant is 0");
     }
     return anInverse;
   }

@@ -13,7 +13,7 @@
 #else
 #define Standard_DimensionError_Raise_if(CONDITION, MESSAGE)                                                           \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_DimensionError>(MESSAGE);
+    throw Standard_DimensionError(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

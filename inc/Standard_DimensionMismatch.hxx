@@ -13,7 +13,7 @@
 #else
 #define Standard_DimensionMismatch_Raise_if(CONDITION, MESSAGE)                                                        \
   if (CONDITION)                                                                                                       \
-    TKMathLite_ThrowFailure<Standard_DimensionMismatch>(MESSAGE);
+    throw Standard_DimensionMismatch(MESSAGE);
 #endif
 
 TKMATHLITE_NS_BEGIN

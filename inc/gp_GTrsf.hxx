@@ -270,7 +270,7 @@ TKMATHLITE_CHECKED_INLINE void gp_GTrsf::SetValue(const Standard_Integer theRow,
     return;
   }
   // A similarity keeps its scale apart from M: fold it in before M becomes a general matrix.
-  if (myForm != gp_Other && myScale != 1.0)
+  if (!(myForm == gp_Other) && !(myScale == 1.0))
   {
     myMatrix.Multiply(myScale);
   }
@@ -298,7 +298,7 @@ TKMATHLITE_CHECKED_INLINE Standard_Real gp_GTrsf::Value(const Standard_Integer t
 inline void gp_GTrsf::Transforms(gp_XYZ& theCoord) const
 {
   theCoord.Multiply(myMatrix);
-  if (myForm != gp_Other && myScale != 1.0)
+  if (!(myForm == gp_Other) && !(myScale == 1.0))
   {
     theCoord.Multiply(myScale);
   }
@@ -309,7 +309,7 @@ inline void gp_GTrsf::Transforms(Standard_Real& theX, Standard_Real& theY, Stand
 {
   gp_XYZ aPoint(theX, theY, theZ);
   aPoint.Multiply(myMatrix);
-  if (myForm != gp_Other && myScale != 1.0)
+  if (!(myForm == gp_Other) && !(myScale == 1.0))
   {
     aPoint.Multiply(myScale);
   }
@@ -321,7 +321,7 @@ TKMATHLITE_CHECKED_INLINE gp_Trsf gp_GTrsf::Trsf() const
 {
   if (Form() == gp_Other)
   {
-    TKMathLite_ThrowFailure<Standard_ConstructionError>("gp_GTrsf::Trsf() - the form gp_Other is not a similarity");
+    throw Standard_ConstructionError("gp_GTrsf::Trsf() - the form gp_Other is not a similarity");
   }
   gp_Trsf aSimilarity;
   aSimilarity.myForm = myForm;

@@ -19,7 +19,7 @@ void gp_Torus::Coefficients(TColStd_Array1OfReal& theCoef) const
 {
   if (theCoef.Length() < kTorusCoefficients)
   {
-    TKMathLite_ThrowFailure<Standard_DimensionError>("gp_Torus::Coefficients() - fewer than 35 places in the array");
+    throw Standard_DimensionError("gp_Torus::Coefficients() - fewer than 35 places in the array");
   }
   // With local coordinates p' = T p (T the transformation to the frame), the torus is
   // (|p'|^2 + R^2 - r^2)^2 = 4 R^2 (x'^2 + y'^2); expanded in the absolute coordinates, the columns of T
