@@ -10,7 +10,8 @@
 
 CMP_SIDE_BEGIN
 
-//! A non-empty array with every item set (bounds redrawn until they are valid).
+//! A non-empty array with every item set (bounds redrawn until they are valid). Every case that takes an
+//! Iterator or begin()/end() of an array uses it: on the empty array OCCT binds a reference to its null data.
 static std::unique_ptr<TColStd_Array1OfReal> nonEmptyArray(cmp::In& in, double* theBuffer)
 {
   int aLower = 0, anUpper = 0;
@@ -400,7 +401,7 @@ CMP_CASE_N(NCollection_Array1, "Iterator::Iterator()", empty, 20)
 CMP_CASE_N(NCollection_Array1, "Iterator::Iterator(NCollection_Array1, Standard_Boolean)", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   const bool toEnd = in.pick(3) == 0;
   TColStd_Array1OfReal::Iterator anIterator =
       in.flag() ? TColStd_Array1OfReal::Iterator(*anArray, toEnd) : TColStd_Array1OfReal::Iterator(*anArray);
@@ -411,8 +412,8 @@ CMP_CASE_N(NCollection_Array1, "Iterator::Init(NCollection_Array1)", storage, 60
 {
   double aBuffer[kArrayBufferSize];
   double anOtherBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
-  const std::unique_ptr<TColStd_Array1OfReal> anOther = makeArray(in, anOtherBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anOther = nonEmptyArray(in, anOtherBuffer);
   TColStd_Array1OfReal::Iterator anIterator(*anOther, true);
   anIterator.Init(*anArray);
   emitIteration(out, anIterator);
@@ -421,7 +422,7 @@ CMP_CASE_N(NCollection_Array1, "Iterator::Init(NCollection_Array1)", storage, 60
 CMP_CASE_N(NCollection_Array1, "Iterator::More() const", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   const TColStd_Array1OfReal::Iterator aBegin(*anArray);
   const TColStd_Array1OfReal::Iterator anEnd(*anArray, true);
   out.put(aBegin.More());
@@ -431,7 +432,7 @@ CMP_CASE_N(NCollection_Array1, "Iterator::More() const", storage, 600)
 CMP_CASE_N(NCollection_Array1, "Iterator::Next()", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   TColStd_Array1OfReal::Iterator anIterator(*anArray);
   emitIteration(out, anIterator);
 }
@@ -520,7 +521,7 @@ template <typename TheIterator> static void emitRange(cmp::Out& out, TheIterator
 CMP_CASE_N(NCollection_Array1, "begin() const", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   const TColStd_Array1OfReal& aConst = *anArray;
   emitRange(out, aConst.begin(), aConst.end());
   if (!aConst.IsEmpty())
@@ -533,7 +534,7 @@ CMP_CASE_N(NCollection_Array1, "begin() const", storage, 600)
 CMP_CASE_N(NCollection_Array1, "end() const", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   out.put(static_cast<long long>(anArray->end() - anArray->begin()));
   out.put(anArray->end() == anArray->begin());
 }
@@ -541,14 +542,14 @@ CMP_CASE_N(NCollection_Array1, "end() const", storage, 600)
 CMP_CASE_N(NCollection_Array1, "cbegin() const", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   emitRange(out, anArray->cbegin(), anArray->cend());
 }
 
 CMP_CASE_N(NCollection_Array1, "cend() const", storage, 600)
 {
   double aBuffer[kArrayBufferSize];
-  const std::unique_ptr<TColStd_Array1OfReal> anArray = makeArray(in, aBuffer);
+  const std::unique_ptr<TColStd_Array1OfReal> anArray = nonEmptyArray(in, aBuffer);
   out.put(static_cast<long long>(anArray->cend() - anArray->cbegin()));
   out.put(anArray->cend() == anArray->cbegin());
 }
