@@ -353,16 +353,16 @@ inline gp_Trsf trsf(cmp::In& in)
 //! A gp_EulerSequence from in.seq(): the 26 enumerators mostly, sometimes 26..31 (see withinEnumRange).
 inline gp_EulerSequence seq(cmp::In& in) { return static_cast<gp_EulerSequence>(withinEnumRange(in.seq(), 26, 31)); }
 
-inline void emit(cmp::Out& out, const gp_XYZ& theV)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_XYZ& theV)
 {
   out.put(theV.X());
   out.put(theV.Y());
   out.put(theV.Z());
 }
-inline void emit(cmp::Out& out, const gp_Vec& theV) { emit(out, theV.XYZ()); }
-inline void emit(cmp::Out& out, const gp_Dir& theV) { emit(out, theV.XYZ()); }
-inline void emit(cmp::Out& out, const gp_Pnt& theV) { emit(out, theV.XYZ()); }
-inline void emit(cmp::Out& out, const gp_Mat& theM)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Vec& theV) { emit(out, theV.XYZ()); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Dir& theV) { emit(out, theV.XYZ()); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Pnt& theV) { emit(out, theV.XYZ()); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Mat& theM)
 {
   for (int i = 1; i <= 3; ++i)
   {
@@ -372,26 +372,26 @@ inline void emit(cmp::Out& out, const gp_Mat& theM)
     }
   }
 }
-inline void emit(cmp::Out& out, const gp_Quaternion& theQ)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Quaternion& theQ)
 {
   out.put(theQ.X());
   out.put(theQ.Y());
   out.put(theQ.Z());
   out.put(theQ.W());
 }
-inline void emit(cmp::Out& out, const gp_Ax1& theA)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Ax1& theA)
 {
   emit(out, theA.Location());
   emit(out, theA.Direction());
 }
-inline void emit(cmp::Out& out, const gp_Ax2& theA)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Ax2& theA)
 {
   emit(out, theA.Location());
   emit(out, theA.Direction());
   emit(out, theA.XDirection());
   emit(out, theA.YDirection());
 }
-inline void emit(cmp::Out& out, const gp_Ax3& theA)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Ax3& theA)
 {
   emit(out, theA.Location());
   emit(out, theA.Direction());
@@ -399,16 +399,16 @@ inline void emit(cmp::Out& out, const gp_Ax3& theA)
   emit(out, theA.YDirection());
   out.put(theA.Direct());
 }
-inline void emit(cmp::Out& out, const gp_Trsf& theT)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Trsf& theT)
 {
   out.put(static_cast<int>(theT.Form()));
   out.put(theT.ScaleFactor());
   emit(out, theT.HVectorialPart());
   emit(out, theT.TranslationPart());
 }
-inline void emit(cmp::Out& out, double theValue) { out.put(theValue); }
-inline void emit(cmp::Out& out, bool theValue) { out.put(theValue); }
-inline void emit(cmp::Out& out, int theValue) { out.put(theValue); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, double theValue) { out.put(theValue); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, bool theValue) { out.put(theValue); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, int theValue) { out.put(theValue); }
 
 } // namespace CMP_SIDE_NS
 

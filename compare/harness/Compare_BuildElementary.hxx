@@ -334,47 +334,47 @@ inline gp_Torus torus(cmp::In& in)
   return gp_Torus(aFrame, aMajor, aMinor);
 }
 
-inline void emit(cmp::Out& out, const gp_Lin& theL) { emit(out, theL.Position()); }
-inline void emit(cmp::Out& out, const gp_Pln& theP) { emit(out, theP.Position()); }
-inline void emit(cmp::Out& out, const gp_Circ& theC)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Lin& theL) { emit(out, theL.Position()); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Pln& theP) { emit(out, theP.Position()); }
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Circ& theC)
 {
   emit(out, theC.Position());
   out.put(theC.Radius());
 }
-inline void emit(cmp::Out& out, const gp_Elips& theE)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Elips& theE)
 {
   emit(out, theE.Position());
   out.put(theE.MajorRadius());
   out.put(theE.MinorRadius());
 }
-inline void emit(cmp::Out& out, const gp_Hypr& theH)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Hypr& theH)
 {
   emit(out, theH.Position());
   out.put(theH.MajorRadius());
   out.put(theH.MinorRadius());
 }
-inline void emit(cmp::Out& out, const gp_Parab& theP)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Parab& theP)
 {
   emit(out, theP.Position());
   out.put(theP.Focal());
 }
-inline void emit(cmp::Out& out, const gp_Cylinder& theC)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Cylinder& theC)
 {
   emit(out, theC.Position());
   out.put(theC.Radius());
 }
-inline void emit(cmp::Out& out, const gp_Cone& theC)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Cone& theC)
 {
   emit(out, theC.Position());
   out.put(theC.RefRadius());
   out.put(theC.SemiAngle());
 }
-inline void emit(cmp::Out& out, const gp_Sphere& theS)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Sphere& theS)
 {
   emit(out, theS.Position());
   out.put(theS.Radius());
 }
-inline void emit(cmp::Out& out, const gp_Torus& theT)
+CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_Torus& theT)
 {
   emit(out, theT.Position());
   out.put(theT.MajorRadius());

@@ -17,6 +17,17 @@
 #include <cstring>
 #include <limits>
 
+// The draws and the emitters are kept out of line (GCC, clang): whether the compiler inlines them into a case
+// depends on the whole translation unit (GCC's inline-unit-growth budget and the order in which it spends it),
+// and the two sides' units differ outside gp (OCCT's exception classes carry their RTTI machinery inline).
+// Inlined differently, they change how the member's inline code around them is vectorised and which products
+// are fused on FMA targets; out of line, the member under test compiles in the same surroundings on both sides.
+#if defined(__GNUC__)
+#define CMP_HARNESS_NOINLINE __attribute__((noinline))
+#else
+#define CMP_HARNESS_NOINLINE
+#endif
+
 namespace cmp
 {
 
@@ -73,7 +84,7 @@ public:
   }
 
   //! 64 random bits (splitmix64), or the next 8 bytes in the byte mode.
-  std::uint64_t next()
+  CMP_HARNESS_NOINLINE std::uint64_t next()
   {
     if (myBytes != nullptr)
     {
@@ -87,7 +98,7 @@ public:
   }
 
   //! Uniform integer in [0, theCount).
-  int pick(int theCount)
+  CMP_HARNESS_NOINLINE int pick(int theCount)
   {
     if (myBytes != nullptr)
     {
@@ -97,20 +108,20 @@ public:
     }
     return static_cast<int>(next() % static_cast<std::uint64_t>(theCount));
   }
-  bool flag() { return ((myBytes != nullptr ? takeBytes(1) : next()) & 1) != 0; }
+  CMP_HARNESS_NOINLINE bool flag() { return ((myBytes != nullptr ? takeBytes(1) : next()) & 1) != 0; }
   //! Uniform in [0, 1).
-  double unitInterval() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
+  CMP_HARNESS_NOINLINE double unitInterval() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
 
-  double ordinary() { return -10.0 + 20.0 * unitInterval(); }
+  CMP_HARNESS_NOINLINE double ordinary() { return -10.0 + 20.0 * unitInterval(); }
 
-  double wide()
+  CMP_HARNESS_NOINLINE double wide()
   {
     const double anExp = -300.0 + 600.0 * unitInterval();
     const double aValue = std::pow(10.0, anExp) * (1.0 + unitInterval());
     return flag() ? -aValue : aValue;
   }
 
-  double special()
+  CMP_HARNESS_NOINLINE double special()
   {
     static const double kTable[] = {0.0,
                                     -0.0,
@@ -150,14 +161,14 @@ public:
   }
 
   //! Small integers and halves: exact zeros, equal components, exact parallels.
-  double tie()
+  CMP_HARNESS_NOINLINE double tie()
   {
     static const double kTable[] = {0.0, 1.0, -1.0, 2.0, -2.0, 0.5, -0.5, 3.0, -0.0, 1.0, 0.0, 1.0};
     return kTable[pick(static_cast<int>(sizeof(kTable) / sizeof(kTable[0])))];
   }
 
   //! A double from this case's family (in the byte mode, a raw 8-byte double one time in four).
-  double real()
+  CMP_HARNESS_NOINLINE double real()
   {
     if (rawTurn())
     {
@@ -179,7 +190,7 @@ public:
   }
 
   //! A double from any family (in the byte mode, a raw 8-byte double one time in four).
-  double any()
+  CMP_HARNESS_NOINLINE double any()
   {
     if (rawTurn())
     {
@@ -199,7 +210,7 @@ public:
   }
 
   //! Angles: ordinary ones, multiples of pi/2 and a hair beside them, and specials.
-  double angle()
+  CMP_HARNESS_NOINLINE double angle()
   {
     if (rawTurn())
     {
@@ -236,7 +247,7 @@ public:
   }
 
   //! An index: 1, 2, 3 mostly; also 0, 4, -1, INT_MIN, INT_MAX, 5.
-  int index()
+  CMP_HARNESS_NOINLINE int index()
   {
     if (rawTurn())
     {
@@ -251,7 +262,7 @@ public:
   }
 
   //! An exponent for Power: -6..6 mostly; also INT_MIN, INT_MAX and large ones.
-  int integer()
+  CMP_HARNESS_NOINLINE int integer()
   {
     if (rawTurn())
     {
@@ -266,7 +277,7 @@ public:
   }
 
   //! A gp_EulerSequence value: the 26 enumerators mostly, sometimes one outside them.
-  int seq()
+  CMP_HARNESS_NOINLINE int seq()
   {
     if (rawTurn())
     {
@@ -281,7 +292,7 @@ public:
   }
 
   //! A gp_TrsfForm value: the 8 enumerators mostly, sometimes one outside them.
-  int form()
+  CMP_HARNESS_NOINLINE int form()
   {
     if (rawTurn())
     {
@@ -297,7 +308,7 @@ public:
 
   //! A unit vector (or, in special families, sometimes not): random, axis-aligned, nearly
   //! axis-aligned, diagonal ties, and raw draws.
-  void unit(double& theX, double& theY, double& theZ)
+  CMP_HARNESS_NOINLINE void unit(double& theX, double& theY, double& theZ)
   {
     const Mode aMode = mode();
     int aKind = pick(6);
