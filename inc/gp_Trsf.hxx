@@ -246,14 +246,14 @@ TKMATHLITE_CHECKED_INLINE Standard_Real gp_Trsf::Value(const Standard_Integer th
   return theCol < 4 ? myScale * myMatrix.Value(theRow, theCol) : myLoc.Coord(theRow);
 }
 
-inline void gp_Trsf::Transforms(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ) const
+TKMATHLITE_CHECKED_INLINE void gp_Trsf::Transforms(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ) const
 {
   gp_XYZ aPoint(theX, theY, theZ);
   Transforms(aPoint);
   aPoint.Coord(theX, theY, theZ);
 }
 
-inline void gp_Trsf::Transforms(gp_XYZ& theCoord) const
+TKMATHLITE_CHECKED_INLINE void gp_Trsf::Transforms(gp_XYZ& theCoord) const
 {
   theCoord.Multiply(myMatrix);
   if (myScale != 1.0)

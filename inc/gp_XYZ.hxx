@@ -184,7 +184,7 @@ public:
   //! Replaces this by theMatrix * this.
   void Multiply(const gp_Mat& theMatrix);
 
-  void operator*=(const gp_Mat& theMatrix) { Multiply(theMatrix); }
+  TKMATHLITE_CHECKED_INLINE void operator*=(const gp_Mat& theMatrix) { Multiply(theMatrix); }
 
   //! The triple times theScalar.
   Standard_NODISCARD gp_XYZ Multiplied(const Standard_Real theScalar) const
@@ -201,14 +201,17 @@ public:
   }
 
   //! The product theMatrix * this.
-  Standard_NODISCARD gp_XYZ Multiplied(const gp_Mat& theMatrix) const
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_XYZ Multiplied(const gp_Mat& theMatrix) const
   {
-    const Standard_Real(*aM)[3] = theMatrix.myMat;
-    return gp_XYZ(aM[0][0] * x + aM[0][1] * y + aM[0][2] * z, aM[1][0] * x + aM[1][1] * y + aM[1][2] * z,
-                  aM[2][0] * x + aM[2][1] * y + aM[2][2] * z);
+    return gp_XYZ(theMatrix.Value(1, 1) * x + theMatrix.Value(1, 2) * y + theMatrix.Value(1, 3) * z,
+                  theMatrix.Value(2, 1) * x + theMatrix.Value(2, 2) * y + theMatrix.Value(2, 3) * z,
+                  theMatrix.Value(3, 1) * x + theMatrix.Value(3, 2) * y + theMatrix.Value(3, 3) * z);
   }
 
-  Standard_NODISCARD gp_XYZ operator*(const gp_Mat& theMatrix) const { return Multiplied(theMatrix); }
+  Standard_NODISCARD TKMATHLITE_CHECKED_INLINE gp_XYZ operator*(const gp_Mat& theMatrix) const
+  {
+    return Multiplied(theMatrix);
+  }
 
   //! Divides by Modulus(); throws Standard_ConstructionError when Modulus() <= gp::Resolution()
   //! (a NaN modulus passes and gives NaN).
@@ -369,12 +372,11 @@ inline Standard_Real gp_XYZ::DotCross(const gp_XYZ& theCoord1, const gp_XYZ& the
   return x * aWx + y * aWy + z * aWz;
 }
 
-inline void gp_XYZ::Multiply(const gp_Mat& theMatrix)
+TKMATHLITE_CHECKED_INLINE void gp_XYZ::Multiply(const gp_Mat& theMatrix)
 {
-  const Standard_Real(*aM)[3] = theMatrix.myMat;
-  const Standard_Real aNewX = aM[0][0] * x + aM[0][1] * y + aM[0][2] * z;
-  const Standard_Real aNewY = aM[1][0] * x + aM[1][1] * y + aM[1][2] * z;
-  z = aM[2][0] * x + aM[2][1] * y + aM[2][2] * z;
+  const Standard_Real aNewX = theMatrix.Value(1, 1) * x + theMatrix.Value(1, 2) * y + theMatrix.Value(1, 3) * z;
+  const Standard_Real aNewY = theMatrix.Value(2, 1) * x + theMatrix.Value(2, 2) * y + theMatrix.Value(2, 3) * z;
+  z = theMatrix.Value(3, 1) * x + theMatrix.Value(3, 2) * y + theMatrix.Value(3, 3) * z;
   x = aNewX;
   y = aNewY;
 }
@@ -389,7 +391,10 @@ TKMATHLITE_CHECKED_INLINE void gp_XYZ::Normalize()
 }
 
 //! theMatrix * theCoord1.
-inline gp_XYZ operator*(const gp_Mat& theMatrix, const gp_XYZ& theCoord1) { return theCoord1.Multiplied(theMatrix); }
+TKMATHLITE_CHECKED_INLINE gp_XYZ operator*(const gp_Mat& theMatrix, const gp_XYZ& theCoord1)
+{
+  return theCoord1.Multiplied(theMatrix);
+}
 
 //! theScalar times every coordinate of theCoord1.
 inline gp_XYZ operator*(const Standard_Real theScalar, const gp_XYZ& theCoord1)
