@@ -18,6 +18,17 @@
 #include <limits>
 #include <vector>
 
+// The draws and the emitters are kept out of line (GCC, clang): whether the compiler inlines them into a case
+// depends on the whole translation unit (GCC's inline-unit-growth budget and the order in which it spends it),
+// and the two sides' units differ outside gp (OCCT's exception classes carry their RTTI machinery inline).
+// Inlined differently, they change how the member's inline code around them is vectorised and which products
+// are fused on FMA targets; out of line, the member under test compiles in the same surroundings on both sides.
+#if defined(__GNUC__)
+#define CMP_HARNESS_NOINLINE __attribute__((noinline))
+#else
+#define CMP_HARNESS_NOINLINE
+#endif
+
 namespace cmp
 {
 
@@ -102,50 +113,50 @@ public:
   void recordDraws(std::vector<Draw>* theLog) { myLog = theLog; }
 
   //! 64 random bits (splitmix64), or the next 8 bytes in the byte mode.
-  std::uint64_t next() { return noteBits("next", drawNext()); }
+  CMP_HARNESS_NOINLINE std::uint64_t next() { return noteBits("next", drawNext()); }
   //! Uniform integer in [0, theCount).
-  int pick(int theCount) { return noteInt("pick", theCount, drawPick(theCount)); }
-  bool flag() { return noteFlag(drawFlag()); }
+  CMP_HARNESS_NOINLINE int pick(int theCount) { return noteInt("pick", theCount, drawPick(theCount)); }
+  CMP_HARNESS_NOINLINE bool flag() { return noteFlag(drawFlag()); }
   //! Uniform in [0, 1).
-  double unitInterval() { return noteReal("unitInterval", drawUnitInterval()); }
+  CMP_HARNESS_NOINLINE double unitInterval() { return noteReal("unitInterval", drawUnitInterval()); }
   //! Uniform in [-10, 10].
-  double ordinary() { return noteReal("ordinary", drawOrdinary()); }
+  CMP_HARNESS_NOINLINE double ordinary() { return noteReal("ordinary", drawOrdinary()); }
   //! Magnitudes from 1e-300 to 1e300, either sign.
-  double wide() { return noteReal("wide", drawWide()); }
+  CMP_HARNESS_NOINLINE double wide() { return noteReal("wide", drawWide()); }
   //! One of the special values: +-0, denormals, +-inf, NaN, DBL_MIN, DBL_MAX, 1 +- eps, pi/2, ...
-  double special() { return noteReal("special", drawSpecial()); }
+  CMP_HARNESS_NOINLINE double special() { return noteReal("special", drawSpecial()); }
   //! Small integers and halves: exact zeros, equal components, exact parallels.
-  double tie() { return noteReal("tie", drawTie()); }
+  CMP_HARNESS_NOINLINE double tie() { return noteReal("tie", drawTie()); }
   //! A double from this case's family (in the byte mode, a raw 8-byte double one time in four).
-  double real() { return noteReal("real", drawReal()); }
+  CMP_HARNESS_NOINLINE double real() { return noteReal("real", drawReal()); }
   //! A double from any family (in the byte mode, a raw 8-byte double one time in four).
-  double any() { return noteReal("any", drawAny()); }
+  CMP_HARNESS_NOINLINE double any() { return noteReal("any", drawAny()); }
   //! Angles: ordinary ones, multiples of pi/2 and a hair beside them, and specials.
-  double angle() { return noteReal("angle", drawAngle()); }
+  CMP_HARNESS_NOINLINE double angle() { return noteReal("angle", drawAngle()); }
   //! An index: 1, 2, 3 mostly; also 0, 4, -1, INT_MIN, INT_MAX, 5.
-  int index() { return noteInt("index", 0, drawIndex()); }
+  CMP_HARNESS_NOINLINE int index() { return noteInt("index", 0, drawIndex()); }
   //! An exponent for Power: -6..6 mostly; also INT_MIN, INT_MAX and large ones.
-  int integer() { return noteInt("integer", 0, drawInteger()); }
+  CMP_HARNESS_NOINLINE int integer() { return noteInt("integer", 0, drawInteger()); }
   //! A gp_EulerSequence value: the 26 enumerators mostly, sometimes one outside them.
-  int seq() { return noteInt("seq", 0, drawSeq()); }
+  CMP_HARNESS_NOINLINE int seq() { return noteInt("seq", 0, drawSeq()); }
   //! A gp_TrsfForm value: the 9 enumerators (gp_Identity 0 .. gp_Other 8, each as often) mostly, sometimes one
   //! outside them.
-  int form() { return noteInt("form", 0, drawForm()); }
+  CMP_HARNESS_NOINLINE int form() { return noteInt("form", 0, drawForm()); }
   //! A unit vector (or, in special families, sometimes not): random, axis-aligned, nearly axis-aligned, diagonal
   //! ties, and raw draws.
-  void unit(double& theX, double& theY, double& theZ)
+  CMP_HARNESS_NOINLINE void unit(double& theX, double& theY, double& theZ)
   {
     drawUnit(theX, theY, theZ);
     noteTriple("unit", theX, theY, theZ);
   }
   //! A uniformly distributed unit vector.
-  void randomUnit(double& theX, double& theY, double& theZ)
+  CMP_HARNESS_NOINLINE void randomUnit(double& theX, double& theY, double& theZ)
   {
     drawRandomUnit(theX, theY, theZ);
     noteTriple("randomUnit", theX, theY, theZ);
   }
   //! One of the six signed coordinate axes.
-  void axis(double& theX, double& theY, double& theZ)
+  CMP_HARNESS_NOINLINE void axis(double& theX, double& theY, double& theZ)
   {
     drawAxis(theX, theY, theZ);
     noteTriple("axis", theX, theY, theZ);
