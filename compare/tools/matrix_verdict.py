@@ -63,7 +63,8 @@ def main():
     if aKnownDiffering:
         aCalls = sum(aKnownDiffering.values())
         aNames = ", ".join(sorted(aKnownDiffering))
-        print(f"bit-identical, 0 outcome mismatches, except {aCalls} calls of {aNames} (OCCT's undefined behaviour)")
+        print(f"bit-identical, 0 outcome mismatches, except {aCalls} calls of {aNames} "
+              f"(compare/tools/matrix_known.txt says why)")
     else:
         print("100 % bit-identical, 0 outcome mismatches")
     return 0
