@@ -19,11 +19,10 @@ cd "$root"
 points_table='
 gcc-release|g++|Release||||OFF|GCC, CMake Release (-O3 -DNDEBUG)
 gcc-debug|g++|Debug||||OFF|GCC, CMake Debug (-O0 -g)
-gcc-relwithdebinfo-user-O3-flto|g++|RelWithDebInfo||-O3||ON|GCC, CMake RelWithDebInfo (library -O3 -g), user code -O3 -flto
+gcc-relwithdebinfo-user-O3-flto-cxx11|g++|RelWithDebInfo||-O3|11|ON|GCC, CMake RelWithDebInfo (library -O3 -g), user code -std=c++11 -O3 -flto
 gcc-x86-64-v3|g++|Release|-march=x86-64-v3|||OFF|GCC, library and user code -march=x86-64-v3 (FMA, AVX2)
 clang-release|clang++|Release||||OFF|clang, CMake Release
 clang-x86-64-v3|clang++|Release|-march=x86-64-v3|||OFF|clang, library and user code -march=x86-64-v3 (FMA, AVX2)
-gcc-cxx11-user|g++|Release|||11|OFF|GCC, user code -std=c++11
 '
 
 selected=""

@@ -16,8 +16,10 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=print_suppressions=0
 
 start=$(date +%s)
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_COMPARE=ON -DTKMATHLITE_SANITIZE=ON \
-  -DTKMATHLITE_BUILD_BENCH=OFF >/dev/null
+# -O1 for everything but the library's own sources (which keep their -O3): the sanitizers need no more, and the
+# comparison cases build in about half the time (without FMA, the optimisation level changes no result bit).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DTKMATHLITE_COMPARE=ON \
+  -DTKMATHLITE_SANITIZE=ON -DTKMATHLITE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j2 >build-asan/build.log 2>&1 || { tail -50 build-asan/build.log; exit 1; }
 status=0
 # Skipped: the check that an example links nothing but libstdc++, libm and libc (libasan is linked here), and the

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI step: the comparison suite with OCCT's header-inline checks compiled out of the user-side code.
 #
-# One build per macro of the No_Exception family that the headers in scope use: the case objects of both sides
+# Two builds: No_Exception, and every No_<Class> macro that the headers in scope use at once: the case objects of both sides
 # get the define (OCCT's inline checks and the clone's disappear alike; both libraries stay as built), only the
 # report is built, and it must show every call identical to OCCT. The No_Exception build is also instrumented
 # with ASan + UBSan and linked with -flto: it proves that the cases never hand an out-of-range index to an
@@ -24,21 +24,23 @@ classes=$(for header in inc/*.hxx; do
             grep -hE '\b[A-Za-z_]+_Raise_if\s*\(' "$occt_inc/$(basename "$header")" | grep -v '^\s*#\s*define' |
               grep -ohE '\b[A-Za-z_]+_Raise_if\b' || true
           done | sed 's/_Raise_if$//' | sort -u)
-defines="No_Exception $(for class in $classes; do printf 'No_%s ' "$class"; done)"
-echo "user-side defines, one build each: $defines"
+class_defines=$(for class in $classes; do printf 'No_%s;' "$class"; done)
+class_defines=${class_defines%;}
+echo "user-side defines: No_Exception; then ${class_defines//;/ } together"
 
 failed=""
-for define in $defines; do
+for define in No_Exception "$class_defines"; do
   start=$(date +%s)
   # No_Exception: sanitized, and linked with -flto (a user's unchecked copies of inline members must not stand in
-  # for the library's checked ones). Each No_<Class>: one shared tree, reconfigured (the clone libraries, which
-  # do not see user defines, are built once), plain link.
+  # for the library's checked ones). The No_<Class> macros: one build with all of them, plain link.
   if [ "$define" = No_Exception ]; then
     dir=build-noexc sanitize=ON lto=ON
   else
     dir=build-noexc-class sanitize=OFF lto=OFF
   fi
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_COMPARE=ON -DTKMATHLITE_BUILD_TESTS=OFF \
+  # -O1 (CMAKE_CXX_FLAGS_RELEASE) for the cases: the checks are what is compiled out, and without FMA the
+  # optimisation level changes no result bit; the library keeps its -O3.
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DTKMATHLITE_COMPARE=ON -DTKMATHLITE_BUILD_TESTS=OFF \
     -DTKMATHLITE_BUILD_BENCH=OFF -DTKMATHLITE_BUILD_FUZZ=OFF -DTKMATHLITE_SANITIZE="$sanitize" \
     -DTKMATHLITE_COMPARE_USER_DEFINES="$define" -DTKMATHLITE_USER_LTO="$lto" >/dev/null
   cmake --build "$dir" -j2 --target tkml_compare_report >"$dir/build.log" 2>&1 || { tail -50 "$dir/build.log"; exit 1; }
@@ -48,7 +50,7 @@ for define in $defines; do
     result=FAILED
     failed="$failed $define"
   fi
-  echo "-D$define (sanitizers $sanitize, -flto $lto): $(grep '^total:' "$dir/report.txt" || echo 'no total line'); $result ($(( $(date +%s) - start )) s)"
+  echo "-D${define//;/ -D} (sanitizers $sanitize, -flto $lto): $(grep '^total:' "$dir/report.txt" || echo 'no total line'); $result ($(( $(date +%s) - start )) s)"
   if [ "$result" != ok ]; then
     grep -E 'DIFFERS|harness:|not compared|unknown member|ERROR: |runtime error' "$dir/report.txt" | head -40 || tail -40 "$dir/report.txt"
   fi

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # CI step: the comparison suite in the builds users make (compare/matrix.sh): GCC Release (the main build of
-# .ci/run, reused), GCC Debug, GCC RelWithDebInfo with user code -O3 -flto, GCC and clang for -march=x86-64-v3
-# (FMA), clang Release, C++11 user code. Each point must be 100 % bit-identical with 0 outcome mismatches; the
-# table README.md shows ("Verified builds") must be the one this run writes.
+# .ci/run, reused), GCC Debug, GCC RelWithDebInfo with C++11 user code at -O3 -flto, GCC and clang for
+# -march=x86-64-v3 (FMA), clang Release. Each point must be bit-identical with 0 outcome mismatches, except in the
+# members compare/tools/matrix_known.txt lists for it; the table README.md shows ("Verified builds") must be the
+# one this run writes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
