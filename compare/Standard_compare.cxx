@@ -311,8 +311,8 @@ static void emitTraceShape(cmp::Out& out, const std::string& theText)
 CMP_CASE_N(Standard, "StackTrace(char*, int, int, void*, int)", frames, 300)
 {
   // Frame lines name each side's own functions, so their text differs; their number, the text before them
-  // and the header and footer lines must agree. A skip of up to one past the stack's depth: OCCT writes past
-  // its own frame array for a skip two past it.
+  // and the header and footer lines must agree. Skips stay well inside the stack: the depth seen from here
+  // depends on the build's inlining, and OCCT hands backtrace_symbols a negative count for a skip past it.
   const int aDepth = framesOfThisCase();
   static const char* const kPrefixes[] = {"", "START", "a message\nwith two lines"};
   const std::string aPrefix = kPrefixes[in.pick(3)];
@@ -322,8 +322,8 @@ CMP_CASE_N(Standard, "StackTrace(char*, int, int, void*, int)", frames, 300)
   {
     aTraces = aDepth + in.pick(3) - 1; // at the depth of the stack and around it
   }
-  const int aSkips[] = {0, 1, 2, aDepth - 1, aDepth, aDepth + 1, -1};
-  const int aSkip = aSkips[in.pick(7)];
+  const int aSkips[] = {0, 1, 2, -1};
+  const int aSkip = aSkips[in.pick(4)];
   char aBuffer[8192];
   std::memcpy(aBuffer, aPrefix.c_str(), aPrefix.size() + 1);
   const bool isDone = Standard::StackTrace(aBuffer, static_cast<int>(sizeof(aBuffer)), aTraces, NULL, aSkip);
