@@ -42,8 +42,9 @@ static int addressHashBound(cmp::In& in)
 
 CMP_CASE_N(Standard_Address, "HashCode(void*, Standard_Integer)", random, 4000)
 {
-  int aLocal = 0;
-  const void* const aPointer = anyAddress(in, &aLocal);
+  // The same pointer value on both sides: a local's address is not one (each side has its own frame, and
+  // ASan moves locals to a fake stack), so null, patterns and drawn bits only.
+  const void* const aPointer = anyAddress(in, nullptr);
   out.put(HashCode(aPointer, addressHashBound(in)));
 }
 

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/../.."
 # posix_memalign alignment) fails with a null pointer, as without ASan, instead of ending the process.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-export LSAN_OPTIONS=print_suppressions=0
+export LSAN_OPTIONS=print_suppressions=0:suppressions=$PWD/.ci/lsan.supp
 
 start=$(date +%s)
 # -O1 for everything but the library's own sources (which keep their -O3): the sanitizers need no more, and the

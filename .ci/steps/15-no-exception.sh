@@ -15,6 +15,7 @@ cd "$(dirname "$0")/../.."
 # posix_memalign alignment) fails with a null pointer, as without ASan, instead of ending the process.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS=print_suppressions=0:suppressions=$PWD/.ci/lsan.supp
 
 # No_Exception, and No_<Class> for every exception class whose _Raise_if check appears in the OCCT headers this
 # library provides (header-inline checks: compiled code is not reached by user defines).

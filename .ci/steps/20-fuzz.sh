@@ -13,6 +13,9 @@ cd "$(dirname "$0")/../.."
 export DEBIAN_FRONTEND=noninteractive
 apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev >/dev/null
 
+# glibc's setlocale leak (.ci/lsan.supp): the Standard_CString and Standard_Character cases switch the locale.
+export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan.supp
+
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
   -DTKMATHLITE_BUILD_FUZZ=ON -DTKMATHLITE_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz -j2 --target tkml_fuzz tkml_fuzz_gprot
