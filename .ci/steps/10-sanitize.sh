@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# CI step: the whole test suite (unit tests, the No_Exception index tests, the comparison suite against OCCT,
-# the examples) built with AddressSanitizer and UndefinedBehaviorSanitizer. Every report is fatal, so a green
-# ctest run means 0 reports; the logs are searched for reports anyway and their number printed.
-# No extra packages: libasan and libubsan come with Debian 12's g++. About 12 minutes on 2 cores (measured on a
-# shared machine: build 23 min wall at -j1 under load 6-10, 9 min CPU; ctest 500 s at -j1).
+# CI step: the test suite built with AddressSanitizer and UndefinedBehaviorSanitizer: the unit tests, the
+# No_Exception index tests, gprot, the header and example programs, and the comparison report against OCCT with its
+# cases compiled with -DNo_Exception on both sides (OCCT's and the clone's header-inline checks gone alike; the
+# libraries keep theirs, so every bad input still reaches the compiled checks). The report must show every call
+# identical, and ASan proves that the cases never hand an out-of-range index to an unchecked accessor of either
+# library (undefined behaviour in OCCT, nothing to compare). The cases with the checks in place run sanitized in
+# the fuzz step (.ci/steps/20-fuzz.sh, clang). Every report is fatal, so green means 0 reports; the logs are
+# searched for reports anyway and their number printed.
+# The gtest programs run once each as a whole instead of one process per test (ctest's way, which costs a sanitized
+# process start-up per test); the per-case comparison tests are the report's cases again and are not run here.
+# No extra packages: libasan and libubsan come with Debian 12's g++.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -16,24 +22,67 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=print_suppressions=0:suppressions=$PWD/.ci/lsan.supp
 
 start=$(date +%s)
+dir=build-asan
 # -O1 for everything but the library's own sources (which keep their -O3): the sanitizers need no more, and the
 # comparison cases build in about half the time (without FMA, the optimisation level changes no result bit).
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DTKMATHLITE_COMPARE=ON \
-  -DTKMATHLITE_SANITIZE=ON -DTKMATHLITE_BUILD_BENCH=OFF >/dev/null
-cmake --build build-asan -j2 >build-asan/build.log 2>&1 || { tail -50 build-asan/build.log; exit 1; }
-status=0
-# Skipped: the check that an example links nothing but libstdc++, libm and libc (libasan is linked here), and the
-# check that docs/bad-inputs.md is current (it runs every case once more to write the table: the report and the
-# per-case tests above already run them sanitized; 7 minutes here for nothing new).
-ctest --test-dir build-asan --output-on-failure -j2 -E '(_needs_only_libstdcxx_and_libm|^compare\.bad_inputs_doc_current)$' \
-  >build-asan/ctest.log 2>&1 ||
-  status=$?
-tail -5 build-asan/ctest.log
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DTKMATHLITE_COMPARE=ON \
+  -DTKMATHLITE_SANITIZE=ON -DTKMATHLITE_BUILD_BENCH=OFF -DTKMATHLITE_COMPARE_USER_DEFINES=No_Exception >/dev/null
+targets=(tkml_unit_tests tkml_compare_report gprot gprot_fuzz_replay gprot_golden_occt tkml_headers_cxx11
+         tkml_dropin_includes tkml_light_headers tkml_threads)
+for source in test/NoException_*_test.cxx; do
+  name=$(basename "$source" .cxx)
+  targets+=("tkml_$name")
+done
+for source in examples/*.cxx; do
+  targets+=("example_$(basename "$source" .cxx)")
+done
+cmake --build "$dir" -j2 --target "${targets[@]}" >"$dir/build.log" 2>&1 || { tail -50 "$dir/build.log"; exit 1; }
+echo "sanitized build: $(( $(date +%s) - start )) s"
 
-reports=$(grep -c -E 'ERROR: (Address|Leak)Sanitizer|runtime error:' build-asan/Testing/Temporary/LastTest.log || true)
+log="$dir/sanitized-runs.log"
+: >"$log"
+failed=""
+run() {  # run NAME COMMAND...: one sanitized program; its output goes to the log
+  local name=$1 begin=$(date +%s)
+  shift
+  echo "=== $name" >>"$log"
+  if "$@" >>"$log" 2>&1; then
+    echo "$name: ok ($(( $(date +%s) - begin )) s)"
+  else
+    echo "$name: FAILED ($(( $(date +%s) - begin )) s)"
+    failed="$failed $name"
+  fi
+}
+run unit-tests "$dir/test/tkml_unit_tests" --gtest_brief=1
+for source in test/NoException_*_test.cxx; do
+  name=$(basename "$source" .cxx)
+  run "$name" "$dir/test/tkml_$name" --gtest_brief=1
+done
+# The report one process per class, two at a time (each checks its class's coverage): measured on 2 cores, the
+# sanitized report takes 7 min 40 s in one process and 56 s this way.
+report="$dir/compare/tkml_compare_report"
+begin=$(date +%s)
+rm -rf "$dir/report-by-class" && mkdir "$dir/report-by-class"
+"$report" --list | sed 's/::.*//' | sort -u |
+  xargs -P 2 -I CLASS sh -c '"$1" --summary --no-progress --class "$2" >"$3/$2.log" 2>&1 || echo "$2" >>"$3/failed"' \
+    sh "$report" CLASS "$dir/report-by-class"
+cat "$dir"/report-by-class/*.log >>"$log"
+if [ -e "$dir/report-by-class/failed" ]; then
+  echo "comparison report: FAILED for $(tr '\n' ' ' <"$dir/report-by-class/failed")($(( $(date +%s) - begin )) s)"
+  failed="$failed comparison-report"
+else
+  echo "comparison report: $(ls "$dir"/report-by-class/*.log | wc -l) classes, ok ($(( $(date +%s) - begin )) s)"
+fi
+# The rest of ctest's tests (gprot, headers, examples, threads) as ctest runs them; the gtest programs ran above.
+# (A gtest program's tests that were not built show as one test NAME_NOT_BUILT.)
+# Skipped: the check that an example links nothing but libstdc++, libm and libc (libasan is linked here).
+run other-tests ctest --test-dir "$dir" --output-on-failure -j2 \
+  -E '^(unit|noexception|compare)\.|_NOT_BUILT$|_needs_only_libstdcxx_and_libm$'
+
+reports=$(grep -c -E 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$log" || true)
 echo "sanitizers: ${reports} reports ($(( $(date +%s) - start )) s)"
-if [ "$status" -ne 0 ] || [ "$reports" -ne 0 ]; then
-  grep -B2 -A30 -E 'ERROR: (Address|Leak)Sanitizer|runtime error:' build-asan/Testing/Temporary/LastTest.log | head -120 || true
-  grep -E 'Failed|\*\*\*' build-asan/ctest.log | head -40 || true
+if [ -n "$failed" ] || [ "$reports" -ne 0 ]; then
+  echo "failed:$failed" >&2
+  grep -B2 -A30 -E 'ERROR: (Address|Leak)Sanitizer|runtime error:|FAILED|DIFFERS' "$log" | head -150 || true
   exit 1
 fi
