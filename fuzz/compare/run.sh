@@ -14,6 +14,10 @@ mkdir -p "$work/corpus"
 cp -n "$here"/corpus/* "$work/corpus/" 2>/dev/null || true
 log="$work/run-$(date +%Y%m%d-%H%M%S).log"
 echo "tkml_fuzz for ${seconds}s on one core, corpus $work/corpus, log $log"
+# allocator_may_return_null: a request beyond the address space (Standard::Allocate(1 << 62)) or an alignment
+# posix_memalign refuses (Standard::AllocateAligned) fails with a null pointer, as without ASan, and the cases
+# compare what each side makes of it, instead of ASan ending the run.
+export ASAN_OPTIONS="allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 status=0
 # A record is one call and libFuzzer's own cost per execution is several calls' worth, so inputs are kept
 # long: up to 8 KiB at once (-len_control=0) and not cut down when a shorter one gives the same coverage.
