@@ -13,9 +13,11 @@ file(GLOB TKML_FUZZ_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/compare/*_comp
 # must reproduce: out-of-range gp_EulerSequence / gp_TrsfForm values (enum) are inputs on purpose, and
 # RealToInt(NaN) casts NaN to int in OCCT's inline header as in ours (float-cast-overflow; x86-64 gives
 # INT_MIN on both sides). Every other check stays on and is fatal.
-# occt-ubsan-ignore.txt leaves one more check out of OCCT's own header code only, with its reason.
+# occt-ubsan-ignore.txt.in leaves one more check out of OCCT's own header code only (the headers of the OCCT
+# found), with its reason.
+configure_file(occt-ubsan-ignore.txt.in ${CMAKE_CURRENT_BINARY_DIR}/occt-ubsan-ignore.txt @ONLY)
 set(TKML_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize=enum,float-cast-overflow
-    -fno-sanitize-recover=all -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/occt-ubsan-ignore.txt)
+    -fno-sanitize-recover=all -fsanitize-ignorelist=${CMAKE_CURRENT_BINARY_DIR}/occt-ubsan-ignore.txt)
 set(TKML_FUZZ_FLAGS ${TKMATHLITE_FP_FLAGS} -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link ${TKML_FUZZ_SANITIZE})
 
 tkmathlite_clone_library(tkml_fuzz_clone_lib OPTIONS ${TKML_FUZZ_FLAGS})
