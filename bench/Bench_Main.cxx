@@ -1,15 +1,19 @@
-// TKMath-lite benchmarks: the driver. Pairs each member's OCCT and clone cases and runs them side by
-// side, either timed (Google Benchmark, the default) or counted (--icount=N under callgrind).
+// TKMath-lite benchmarks: the driver. Pairs each member's OCCT and clone cases (and Eigen's, where Eigen
+// has the same operation) and runs them side by side, either timed (Google Benchmark, the default) or
+// counted (--icount=N under callgrind).
 //
-//   tkml_bench [Google Benchmark flags]   timed; names are "occt/<member>" and "clone/<member>"
+//   tkml_bench [Google Benchmark flags]   timed; names are "occt/<member>", "clone/<member>" and
+//                                         "eigen/<member>"
 //   tkml_bench --icount=N                 N calls of every case, for valgrind --tool=callgrind
 //                                         --collect-atstart=no (collection is switched on around
 //                                         each case's driver only, after a warm-up)
-//   tkml_bench --list                     one line per member: case id, member name and group,
+//   tkml_bench --list                     one line per member: case id, member name, group and the
+//                                         sides that run it ("occt,clone" or "occt,clone,eigen"),
 //                                         separated by tabs
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,11 +35,12 @@
 namespace
 {
 
-//! The members in registration order, each with its two sides (OCCT first).
+//! The members sorted by name (the order of static initialisation across the case files is the linker's,
+//! and differs between builds), each with its sides (OCCT, clone, Eigen or null).
 struct Pair
 {
   std::string member;
-  const bench::CaseEntry* side[2] = {nullptr, nullptr};
+  const bench::CaseEntry* side[bench::kSideCount] = {nullptr, nullptr, nullptr};
 };
 
 std::vector<Pair> pairs()
@@ -48,14 +53,22 @@ std::vector<Pair> pairs()
     if (aFound == anIndex.end())
     {
       aFound = anIndex.emplace(anEntry.member, aPairs.size()).first;
-      aPairs.push_back(Pair{anEntry.member, {nullptr, nullptr}});
+      aPairs.push_back(Pair{anEntry.member, {nullptr, nullptr, nullptr}});
+    }
+    if (aPairs[aFound->second].side[anEntry.side] != nullptr)
+    {
+      std::fprintf(stderr, "member %s is benchmarked twice on one side (ids %s and %s)\n", anEntry.member.c_str(),
+                   aPairs[aFound->second].side[anEntry.side]->id.c_str(), anEntry.id.c_str());
+      std::exit(2);
     }
     aPairs[aFound->second].side[anEntry.side] = &anEntry;
   }
+  std::sort(aPairs.begin(), aPairs.end(),
+            [](const Pair& theA, const Pair& theB) { return theA.member < theB.member; });
   return aPairs;
 }
 
-const char* const kSideName[2] = {"occt", "clone"};
+const char* const kSideName[bench::kSideCount] = {"occt", "clone", "eigen"};
 
 } // namespace
 
@@ -66,14 +79,18 @@ int main(int theArgc, char** theArgv)
   {
     if (aPair.side[0] == nullptr || aPair.side[1] == nullptr)
     {
-      std::fprintf(stderr, "member %s is benchmarked on one side only\n", aPair.member.c_str());
+      std::fprintf(stderr, "member %s lacks its OCCT or its clone case (a name spelt differently?)\n",
+                   aPair.member.c_str());
       return 2;
     }
-    if (aPair.side[0]->group != aPair.side[1]->group)
+    for (int aSide = 1; aSide < bench::kSideCount; ++aSide)
     {
-      std::fprintf(stderr, "member %s is in group %s on one side, %s on the other\n", aPair.member.c_str(),
-                   aPair.side[0]->group.c_str(), aPair.side[1]->group.c_str());
-      return 2;
+      if (aPair.side[aSide] != nullptr && aPair.side[aSide]->group != aPair.side[0]->group)
+      {
+        std::fprintf(stderr, "member %s is in group %s on one side, %s on another\n", aPair.member.c_str(),
+                     aPair.side[0]->group.c_str(), aPair.side[aSide]->group.c_str());
+        return 2;
+      }
     }
   }
 
@@ -83,7 +100,8 @@ int main(int theArgc, char** theArgv)
     {
       for (const Pair& aPair : aPairs)
       {
-        std::printf("%s\t%s\t%s\n", aPair.side[0]->id.c_str(), aPair.member.c_str(), aPair.side[0]->group.c_str());
+        std::printf("%s\t%s\t%s\t%s\n", aPair.side[0]->id.c_str(), aPair.member.c_str(), aPair.side[0]->group.c_str(),
+                    aPair.side[bench::SideEigen] != nullptr ? "occt,clone,eigen" : "occt,clone");
       }
       return 0;
     }
@@ -93,13 +111,18 @@ int main(int theArgc, char** theArgv)
       // Warm-up outside collection: builds the inputs, resolves the lazy PLT entries of OCCT's calls.
       for (const Pair& aPair : aPairs)
       {
-        aPair.side[0]->drive(64);
-        aPair.side[1]->drive(64);
+        for (const bench::CaseEntry* anEntry : aPair.side)
+        {
+          if (anEntry != nullptr)
+            anEntry->drive(64);
+        }
       }
       for (const Pair& aPair : aPairs)
       {
-        for (int aSide = 0; aSide < 2; ++aSide)
+        for (int aSide = 0; aSide < bench::kSideCount; ++aSide)
         {
+          if (aPair.side[aSide] == nullptr)
+            continue;
           CALLGRIND_TOGGLE_COLLECT;
           aPair.side[aSide]->drive(aCalls);
           CALLGRIND_TOGGLE_COLLECT;
@@ -110,11 +133,13 @@ int main(int theArgc, char** theArgv)
     }
   }
 
-  // Interleaved, so that the two sides of one member run next to each other in time.
+  // Interleaved, so that the sides of one member run next to each other in time.
   for (const Pair& aPair : aPairs)
   {
-    for (int aSide = 0; aSide < 2; ++aSide)
+    for (int aSide = 0; aSide < bench::kSideCount; ++aSide)
     {
+      if (aPair.side[aSide] == nullptr)
+        continue;
       const std::string aName = std::string(kSideName[aSide]) + "/" + aPair.member;
       benchmark::RegisterBenchmark(aName.c_str(), aPair.side[aSide]->timed);
     }

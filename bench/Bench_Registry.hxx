@@ -1,5 +1,5 @@
-// TKMath-lite benchmarks: the side-neutral list of cases. Each side's compilation of
-// Bench_Cases.cxx adds its cases here; main pairs them by member name.
+// TKMath-lite benchmarks: the side-neutral list of cases. Each side's compilation of a case file
+// (Bench_<Group>.cxx, Bench_Eigen.cxx) adds its cases here; main pairs them by member name.
 #ifndef TKMathLite_Bench_Registry_hxx
 #define TKMathLite_Bench_Registry_hxx
 
@@ -15,18 +15,20 @@ class State;
 namespace bench
 {
 
-//! 0 for OCCT, 1 for the clone.
+//! Who computes: the real OCCT, the clone, or Eigen (the same operation, where Eigen has it).
 enum Side
 {
   SideOcct = 0,
-  SideClone = 1
+  SideClone = 1,
+  SideEigen = 2
 };
+const int kSideCount = 3;
 
 struct CaseEntry
 {
   std::string id;     //!< the case's identifier, e.g. "Quat_SetMatrix"
   std::string member; //!< e.g. "gp_Quaternion::SetMatrix"
-  std::string group;  //!< "core" or "coverage", see Bench_Cases.cxx
+  std::string group;  //!< "core", "coverage", ...: see Bench_Side.hxx
   Side side;
   void (*timed)(benchmark::State&); //!< Google Benchmark body
   void (*drive)(std::size_t);       //!< N calls, for instruction counting

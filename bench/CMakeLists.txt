@@ -1,43 +1,47 @@
-# Benchmarks: every member OCCT compiles out of line (and the hot inline products), the real OCCT and
-# the clone timed side by side in one binary per group of cases (tkml_bench: "core",
-# tkml_bench_coverage: "coverage").
+# Benchmarks: every member OCCT compiles out of line (and the hot inline products), the real OCCT and the
+# clone timed side by side in one binary, tkml_bench, with Eigen as a third column where it has the same
+# operation.
 #
-# Bench_Cases.cxx is compiled twice per group, as the comparison cases are: against OCCT's headers (side
-# "occt") and against inc/ with the clone in namespace tkml (side "clone"). The clone's sources are compiled
-# a third time into that namespace, with exactly the compile options and link-time optimisation of the
-# shipped TKMathLite target, so the clone side measures what a user of libTKMathLite.a gets.
+# Every case file bench/Bench_<Group>.cxx (Bench_Side.hxx says how one is written) is compiled twice, as the
+# comparison cases are: against OCCT's headers (side "occt") and against inc/ with the clone in namespace
+# tkml (side "clone"). Adding a class to the benchmark is adding such a file: they are globbed. The clone's
+# sources are compiled a third time into that namespace, exactly as the shipped TKMathLite target is
+# (tkmathlite_clone_library SHIPPED), so the clone side measures what a user of libTKMathLite.a gets.
+# The case files are user code: the build type's flags plus TKMATHLITE_USER_FLAGS, and -flto with
+# TKMATHLITE_USER_LTO (bench/run.sh builds one tree per user build this way).
 find_package(benchmark CONFIG QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "TKMath-lite: Google Benchmark not found (apt-get install libbenchmark-dev), benchmarks skipped")
   return()
 endif()
-message(STATUS "TKMath-lite: benchmarks against OpenCASCADE ${OpenCASCADE_VERSION}")
+find_package(Eigen3 3.4 CONFIG QUIET)
+if(Eigen3_FOUND)
+  message(STATUS "TKMath-lite: benchmarks against OpenCASCADE ${OpenCASCADE_VERSION} and Eigen ${Eigen3_VERSION}")
+else()
+  message(STATUS "TKMath-lite: benchmarks against OpenCASCADE ${OpenCASCADE_VERSION}; "
+                 "Eigen 3.4 not found (apt-get install libeigen3-dev), its column left out")
+endif()
 
 tkmathlite_clone_library(tkml_bench_clone_lib SHIPPED)
 
-# The benchmark bodies, once per side and group: tkml_bench holds the "core" cases, tkml_bench_coverage
-# the "coverage" ones (Bench_Cases.cxx says why they are apart). User code is compiled as a user would:
-# the build type's flags and no others (TKMATHLITE_USER_FLAGS adds some), and link-time optimisation when the
-# library ships with it (OCCT's side cannot profit: its members live in libTKMath.so).
-foreach(TKML_BENCH_GROUP core coverage)
-  if(TKML_BENCH_GROUP STREQUAL "core")
-    set(TKML_BENCH_EXE tkml_bench)
-    set(TKML_BENCH_GROUP_DEFINE BENCH_GROUP_CORE)
-  else()
-    set(TKML_BENCH_EXE tkml_bench_coverage)
-    set(TKML_BENCH_GROUP_DEFINE BENCH_GROUP_COVERAGE)
-  endif()
+file(GLOB TKML_BENCH_CASE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Bench_*.cxx)
+list(REMOVE_ITEM TKML_BENCH_CASE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/Bench_Main.cxx
+     ${CMAKE_CURRENT_SOURCE_DIR}/Bench_Eigen.cxx)
+tkmathlite_two_sided(tkml_bench SIDE_MACRO BENCH_SIDE SOURCES ${TKML_BENCH_CASE_FILES}
+                     INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} LIBRARIES benchmark::benchmark)
+set(TKML_BENCH_OBJECTS $<TARGET_OBJECTS:tkml_bench_occt> $<TARGET_OBJECTS:tkml_bench_clone>)
+if(Eigen3_FOUND)
+  add_library(tkml_bench_eigen OBJECT Bench_Eigen.cxx)
+  target_compile_definitions(tkml_bench_eigen PRIVATE BENCH_SIDE_EIGEN)
+  target_include_directories(tkml_bench_eigen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(tkml_bench_eigen PRIVATE benchmark::benchmark Eigen3::Eigen)
+  tkmathlite_user_code(tkml_bench_eigen)
+  list(APPEND TKML_BENCH_OBJECTS $<TARGET_OBJECTS:tkml_bench_eigen>)
+endif()
 
-  tkmathlite_two_sided(${TKML_BENCH_EXE} SIDE_MACRO BENCH_SIDE SOURCES Bench_Cases.cxx
-                       INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} DEFINITIONS ${TKML_BENCH_GROUP_DEFINE}
-                       LIBRARIES benchmark::benchmark)
-
-  add_executable(${TKML_BENCH_EXE} Bench_Main.cxx $<TARGET_OBJECTS:${TKML_BENCH_EXE}_occt>
-                 $<TARGET_OBJECTS:${TKML_BENCH_EXE}_clone>)
-  target_include_directories(${TKML_BENCH_EXE} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${TKML_BENCH_EXE} PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
-  if(TKMATHLITE_USER_LTO)
-    # Linked as a user of the library would link them: with -flto when the library has it.
-    set_target_properties(${TKML_BENCH_EXE} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
-  endif()
-endforeach()
+add_executable(tkml_bench Bench_Main.cxx ${TKML_BENCH_OBJECTS})
+target_include_directories(tkml_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tkml_bench PRIVATE benchmark::benchmark tkml_bench_clone_lib TKMath TKernel)
+# Linked as the user code was compiled: with -flto in a TKMATHLITE_USER_LTO build. The library's objects carry
+# no LTO code (TKMATHLITE_LTO is off), so, as OCCT's in libTKMath.so, its members stay calls.
+tkmathlite_user_code(tkml_bench)

@@ -14,15 +14,12 @@
 #include "Standard_NumericError.hxx"
 #include "Standard_RangeError.hxx"
 #include "TKMathLite_Bits.hxx"
+#include "TKMathLite_Checked.hxx"
 
 TKMATHLITE_NS_BEGIN
 
 namespace
 {
-//! Largest magnitude ACos and ASin accept: one step beyond 1, so that a cosine computed a hair
-//! above 1 (a rounding artefact) is taken as the end of the range rather than rejected.
-const Standard_Real kArcArgLimit = 1.0 + DBL_EPSILON;
-
 //! Largest |x| for which Sinh and Cosh return a result: about ln(DBL_MAX) + ln(2), where both
 //! functions pass DBL_MAX, as the exact double the library compares against (found by bisection).
 //! At this very value glibc already rounds the result to infinity, which is returned without an
@@ -51,21 +48,25 @@ Standard_Real approxArcFromEnd(const Standard_Real theT)
   return aPoly / std::sqrt(2.0 * theT);
 }
 
+} // namespace
+
 // The throws of the hot helpers (ATan2, Sqrt, ACos, ASin) live in these out-of-line functions, so
-// that what remains of each helper is a comparison and a libm call: small enough for the compiler to
-// inline it into its callers, into user code too when the library is linked with -flto.
+// that what remains of each helper is a comparison and a libm call (TKMathLite_Checked.hxx): small
+// enough to be inlined into the library's members.
 #if defined(__GNUC__)
 #define TKMATHLITE_COLD __attribute__((noinline, cold))
 #else
 #define TKMATHLITE_COLD
 #endif
 
-[[noreturn]] TKMATHLITE_COLD void raiseNullValue() { throw Standard_NullValue(); }
+[[noreturn]] TKMATHLITE_COLD void TKMathLite_Checked::RaiseNullValue() { throw Standard_NullValue(); }
 
-[[noreturn]] TKMATHLITE_COLD void raiseRangeError() { throw Standard_RangeError(); }
+[[noreturn]] TKMATHLITE_COLD void TKMathLite_Checked::RaiseRangeError() { throw Standard_RangeError(); }
 
-[[noreturn]] TKMATHLITE_COLD void raiseNumericError(const char* theMessage) { throw Standard_NumericError(theMessage); }
-} // namespace
+[[noreturn]] TKMATHLITE_COLD void TKMathLite_Checked::RaiseNumericError(const char* theMessage)
+{
+  throw Standard_NumericError(theMessage);
+}
 
 Standard_Integer HashCode(const Standard_Real theReal, const Standard_Integer theUpperBound)
 {
@@ -79,16 +80,7 @@ Standard_Integer HashCode(const Standard_Real theReal, const Standard_Integer th
   return HashCode(static_cast<Standard_Integer>(aFolded), theUpperBound);
 }
 
-Standard_Real ACos(const Standard_Real theValue)
-{
-  if (theValue > kArcArgLimit || theValue < -kArcArgLimit)
-  {
-    raiseRangeError();
-  }
-  // A NaN fails both comparisons and goes through to acos unchanged.
-  const Standard_Real aClamped = theValue > 1.0 ? 1.0 : (theValue < -1.0 ? -1.0 : theValue);
-  return std::acos(aClamped);
-}
+Standard_Real ACos(const Standard_Real theValue) { return TKMathLite_Checked::ACos(theValue); }
 
 Standard_Real ACosApprox(const Standard_Real theValue)
 {
@@ -111,24 +103,11 @@ Standard_Real ACosApprox(const Standard_Real theValue)
   return approxArcFromEnd(aT);
 }
 
-Standard_Real ASin(const Standard_Real theValue)
-{
-  if (theValue > kArcArgLimit || theValue < -kArcArgLimit)
-  {
-    raiseRangeError();
-  }
-  const Standard_Real aClamped = theValue > 1.0 ? 1.0 : (theValue < -1.0 ? -1.0 : theValue);
-  return std::asin(aClamped);
-}
+Standard_Real ASin(const Standard_Real theValue) { return TKMathLite_Checked::ASin(theValue); }
 
 Standard_Real ATan2(const Standard_Real theY, const Standard_Real theX)
 {
-  // Only an exact zero in both arguments is refused (either sign); denormals and NaN pass.
-  if (theY == 0.0 && theX == 0.0)
-  {
-    raiseNullValue();
-  }
-  return std::atan2(theY, theX);
+  return TKMathLite_Checked::ATan2(theY, theX);
 }
 
 Standard_Real NextAfter(const Standard_Real theX, const Standard_Real theY)
@@ -198,13 +177,6 @@ Standard_Real Log(const Standard_Real theValue)
   return std::log(theValue);
 }
 
-Standard_Real Sqrt(const Standard_Real theValue)
-{
-  if (theValue < 0.0)
-  {
-    raiseNumericError("Illegal argument in Sqrt");
-  }
-  return std::sqrt(theValue);
-}
+Standard_Real Sqrt(const Standard_Real theValue) { return TKMathLite_Checked::Sqrt(theValue); }
 
 TKMATHLITE_NS_END

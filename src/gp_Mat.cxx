@@ -21,21 +21,6 @@ namespace
 const char* const kRecordName = "gp_Mat";
 const Standard_Integer kEntryCount = 9;
 
-//! Row or column 1..3 to a 0-based index, the reference's way: 1 and 2 are themselves, anything
-//! else is the third.
-int clampedIndex(const Standard_Integer theIndex)
-{
-  if (theIndex == 1)
-  {
-    return 0;
-  }
-  if (theIndex == 2)
-  {
-    return 1;
-  }
-  return 2;
-}
-
 //! The inverse of theM into theInv: the adjugate (transposed cofactors; the negated ones negate the
 //! whole difference, so equal products give -0 there) times 1 / det, det expanded along the first
 //! row and not tested at all. All nine entries are read into locals before the first is written, so
@@ -85,10 +70,26 @@ gp_Mat::gp_Mat(const gp_XYZ& theCol1, const gp_XYZ& theCol2, const gp_XYZ& theCo
 
 void gp_Mat::SetCol(const Standard_Integer theCol, const gp_XYZ& theValue)
 {
-  const int aCol = clampedIndex(theCol);
-  myMat[0][aCol] = theValue.X();
-  myMat[1][aCol] = theValue.Y();
-  myMat[2][aCol] = theValue.Z();
+  // A branch per index (1, 2, anything else: the third, the reference's way) rather than a computed one:
+  // each branch stores to fixed offsets.
+  if (theCol == 1)
+  {
+    myMat[0][0] = theValue.X();
+    myMat[1][0] = theValue.Y();
+    myMat[2][0] = theValue.Z();
+  }
+  else if (theCol == 2)
+  {
+    myMat[0][1] = theValue.X();
+    myMat[1][1] = theValue.Y();
+    myMat[2][1] = theValue.Z();
+  }
+  else
+  {
+    myMat[0][2] = theValue.X();
+    myMat[1][2] = theValue.Y();
+    myMat[2][2] = theValue.Z();
+  }
 }
 
 void gp_Mat::SetCols(const gp_XYZ& theCol1, const gp_XYZ& theCol2, const gp_XYZ& theCol3)
@@ -165,10 +166,25 @@ void gp_Mat::SetRotation(const gp_XYZ& theAxis, const Standard_Real theAng)
 
 void gp_Mat::SetRow(const Standard_Integer theRow, const gp_XYZ& theValue)
 {
-  const int aRow = clampedIndex(theRow);
-  myMat[aRow][0] = theValue.X();
-  myMat[aRow][1] = theValue.Y();
-  myMat[aRow][2] = theValue.Z();
+  // As SetCol: 1, 2, anything else the third.
+  if (theRow == 1)
+  {
+    myMat[0][0] = theValue.X();
+    myMat[0][1] = theValue.Y();
+    myMat[0][2] = theValue.Z();
+  }
+  else if (theRow == 2)
+  {
+    myMat[1][0] = theValue.X();
+    myMat[1][1] = theValue.Y();
+    myMat[1][2] = theValue.Z();
+  }
+  else
+  {
+    myMat[2][0] = theValue.X();
+    myMat[2][1] = theValue.Y();
+    myMat[2][2] = theValue.Z();
+  }
 }
 
 void gp_Mat::SetRows(const gp_XYZ& theRow1, const gp_XYZ& theRow2, const gp_XYZ& theRow3)
@@ -184,16 +200,32 @@ void gp_Mat::SetRows(const gp_XYZ& theRow1, const gp_XYZ& theRow2, const gp_XYZ&
 
 gp_XYZ gp_Mat::Column(const Standard_Integer theCol) const
 {
-  const int aCol = clampedIndex(theCol);
-  return gp_XYZ(myMat[0][aCol], myMat[1][aCol], myMat[2][aCol]);
+  // As SetCol: 1, 2, anything else the third.
+  if (theCol == 1)
+  {
+    return gp_XYZ(myMat[0][0], myMat[1][0], myMat[2][0]);
+  }
+  if (theCol == 2)
+  {
+    return gp_XYZ(myMat[0][1], myMat[1][1], myMat[2][1]);
+  }
+  return gp_XYZ(myMat[0][2], myMat[1][2], myMat[2][2]);
 }
 
 gp_XYZ gp_Mat::Diagonal() const { return gp_XYZ(myMat[0][0], myMat[1][1], myMat[2][2]); }
 
 gp_XYZ gp_Mat::Row(const Standard_Integer theRow) const
 {
-  const int aRow = clampedIndex(theRow);
-  return gp_XYZ(myMat[aRow][0], myMat[aRow][1], myMat[aRow][2]);
+  // As SetCol: 1, 2, anything else the third.
+  if (theRow == 1)
+  {
+    return gp_XYZ(myMat[0][0], myMat[0][1], myMat[0][2]);
+  }
+  if (theRow == 2)
+  {
+    return gp_XYZ(myMat[1][0], myMat[1][1], myMat[1][2]);
+  }
+  return gp_XYZ(myMat[2][0], myMat[2][1], myMat[2][2]);
 }
 
 void gp_Mat::Invert() { invertEntries(myMat, myMat); }

@@ -1,6 +1,7 @@
 // TKMath-lite: gp_Quaternion, the members compiled into the library.
 
 #include "gp_Quaternion.hxx"
+#include "TKMathLite_Checked.hxx"
 #include "TKMathLite_SinCos.hxx"
 
 #include <float.h>
@@ -135,7 +136,7 @@ inline void rotationEntries(const Standard_Real theX, const Standard_Real theY, 
 //! the new norm; then every component times 1 / norm. The callers write their object once at the end.
 inline void normalizeComponents(Standard_Real& theX, Standard_Real& theY, Standard_Real& theZ, Standard_Real& theW)
 {
-  Standard_Real aNorm = Sqrt(theX * theX + theY * theY + theZ * theZ + theW * theW);
+  Standard_Real aNorm = TKMathLite_Checked::Sqrt(theX * theX + theY * theY + theZ * theZ + theW * theW);
   if (aNorm < gp::Resolution())
   {
     gp_Quaternion aStable(theX, theY, theZ, theW);
@@ -144,7 +145,7 @@ inline void normalizeComponents(Standard_Real& theX, Standard_Real& theY, Standa
     theY = aStable.Y();
     theZ = aStable.Z();
     theW = aStable.W();
-    aNorm = aStable.Norm();
+    aNorm = TKMathLite_Checked::Sqrt(aStable.SquareNorm());
   }
   const Standard_Real anInvNorm = 1.0 / aNorm;
   theX *= anInvNorm;
@@ -159,9 +160,9 @@ Standard_Real angleFromHalves(const Standard_Real theSinPart, const Standard_Rea
 {
   if (theW < 0.0)
   {
-    return 2.0 * ATan2(-theSinPart, -theW);
+    return 2.0 * TKMathLite_Checked::ATan2(-theSinPart, -theW);
   }
-  return 2.0 * ATan2(theSinPart, theW);
+  return 2.0 * TKMathLite_Checked::ATan2(theSinPart, theW);
 }
 
 //! Both SetRotation overloads, the half-way quaternion trick: (from x to, from . to) is the double rotation
@@ -255,7 +256,7 @@ void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real
 
 void gp_Quaternion::GetVectorAndAngle(gp_Vec& theAxis, Standard_Real& theAngle) const
 {
-  const Standard_Real aVecLen = Sqrt(myX * myX + myY * myY + myZ * myZ);
+  const Standard_Real aVecLen = TKMathLite_Checked::Sqrt(myX * myX + myY * myY + myZ * myZ);
   if (aVecLen > gp::Resolution())
   {
     const Standard_Real anInvLen = 1.0 / aVecLen;
@@ -288,22 +289,22 @@ void gp_Quaternion::SetMatrix(const gp_Mat& theMat)
   if (aTrace > 0.0)
   {
     Set(aM32 - aM23, aM13 - aM31, aM21 - aM12, aTrace + 1.0);
-    aFactor = 0.5 / Sqrt(myW);
+    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myW);
   }
   else if (aM11 > aM22 && aM11 > aM33)
   {
     Set(1.0 + aM11 - aM22 - aM33, aM12 + aM21, aM13 + aM31, aM32 - aM23);
-    aFactor = 0.5 / Sqrt(myX);
+    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myX);
   }
   else if (aM22 > aM33)
   {
     Set(aM12 + aM21, 1.0 + aM22 - aM11 - aM33, aM23 + aM32, aM13 - aM31);
-    aFactor = 0.5 / Sqrt(myY);
+    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myY);
   }
   else
   {
     Set(aM13 + aM31, aM23 + aM32, 1.0 + aM33 - aM11 - aM22, aM21 - aM12);
-    aFactor = 0.5 / Sqrt(myZ);
+    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myZ);
   }
   Scale(aFactor);
 }
@@ -390,30 +391,30 @@ void gp_Quaternion::GetEulerAngles(const gp_EulerSequence theOrder, Standard_Rea
     const Standard_Real aSinBeta = std::sqrt(aMat(anI, aJ) * aMat(anI, aJ) + aMat(anI, aK) * aMat(anI, aK));
     if (aSinBeta > kGimbalEps)
     {
-      theAlpha = ATan2(aMat(anI, aJ), aMat(anI, aK));
-      theGamma = ATan2(aMat(aJ, anI), -aMat(aK, anI));
+      theAlpha = TKMathLite_Checked::ATan2(aMat(anI, aJ), aMat(anI, aK));
+      theGamma = TKMathLite_Checked::ATan2(aMat(aJ, anI), -aMat(aK, anI));
     }
     else
     {
-      theAlpha = ATan2(-aMat(aJ, aK), aMat(aJ, aJ));
+      theAlpha = TKMathLite_Checked::ATan2(-aMat(aJ, aK), aMat(aJ, aJ));
       theGamma = 0.0;
     }
-    theBeta = ATan2(aSinBeta, aMat(anI, anI));
+    theBeta = TKMathLite_Checked::ATan2(aSinBeta, aMat(anI, anI));
   }
   else
   {
     const Standard_Real aCosBeta = std::sqrt(aMat(anI, anI) * aMat(anI, anI) + aMat(aJ, anI) * aMat(aJ, anI));
     if (aCosBeta > kGimbalEps)
     {
-      theAlpha = ATan2(aMat(aK, aJ), aMat(aK, aK));
-      theGamma = ATan2(aMat(aJ, anI), aMat(anI, anI));
+      theAlpha = TKMathLite_Checked::ATan2(aMat(aK, aJ), aMat(aK, aK));
+      theGamma = TKMathLite_Checked::ATan2(aMat(aJ, anI), aMat(anI, anI));
     }
     else
     {
-      theAlpha = ATan2(-aMat(aJ, aK), aMat(aJ, aJ));
+      theAlpha = TKMathLite_Checked::ATan2(-aMat(aJ, aK), aMat(aJ, aJ));
       theGamma = 0.0;
     }
-    theBeta = ATan2(-aMat(aK, anI), aCosBeta);
+    theBeta = TKMathLite_Checked::ATan2(-aMat(aK, anI), aCosBeta);
   }
 
   if (aScheme.isOdd)
@@ -460,7 +461,7 @@ void gp_Quaternion::Normalize()
 
 Standard_Real gp_Quaternion::GetRotationAngle() const
 {
-  const Standard_Real aVecLen = Sqrt(myX * myX + myY * myY + myZ * myZ);
+  const Standard_Real aVecLen = TKMathLite_Checked::Sqrt(myX * myX + myY * myY + myZ * myZ);
   return angleFromHalves(aVecLen, myW);
 }
 

@@ -535,21 +535,20 @@ void gp_Trsf::SetValues(const Standard_Real a11, const Standard_Real a12, const 
 
 void gp_Trsf::Orthogonalize()
 {
-  gp_Mat aWork = myMatrix;
-
-  gp_XYZ aFirst = aWork.Column(1);
-  gp_XYZ aSecond = aWork.Column(2);
-  gp_XYZ aThird = aWork.Column(3);
+  // The columns, orthonormalised; then the rows of the matrix they make, orthonormalised. Read and
+  // written straight from the entries (gp_Mat's Column, SetCols, Row and SetRows would be calls into
+  // another object file), the matrix written once at the end.
+  const Standard_Real(*aM)[3] = myMatrix.myMat;
+  gp_XYZ aFirst(aM[0][0], aM[1][0], aM[2][0]);
+  gp_XYZ aSecond(aM[0][1], aM[1][1], aM[2][1]);
+  gp_XYZ aThird(aM[0][2], aM[1][2], aM[2][2]);
   orthonormalise(aFirst, aSecond, aThird);
-  aWork.SetCols(aFirst, aSecond, aThird);
 
-  aFirst = aWork.Row(1);
-  aSecond = aWork.Row(2);
-  aThird = aWork.Row(3);
-  orthonormalise(aFirst, aSecond, aThird);
-  aWork.SetRows(aFirst, aSecond, aThird);
-
-  myMatrix = aWork;
+  gp_XYZ aRow1(aFirst.X(), aSecond.X(), aThird.X());
+  gp_XYZ aRow2(aFirst.Y(), aSecond.Y(), aThird.Y());
+  gp_XYZ aRow3(aFirst.Z(), aSecond.Z(), aThird.Z());
+  orthonormalise(aRow1, aRow2, aRow3);
+  myMatrix = matrixOfRows(aRow1, aRow2, aRow3);
 }
 
 gp_Quaternion gp_Trsf::GetRotation() const { return gp_Quaternion(myMatrix); }

@@ -1,45 +1,38 @@
 #!/usr/bin/env bash
-# CI step: build the benchmarks (OCCT and the clone side by side; tkml_bench with the "core" cases,
-# tkml_bench_coverage with the "coverage" ones) and run every one of them briefly, as a smoke test: each
-# member runs on both sides, the instruction-count driver runs too. No timing is asserted here (CI
-# machines are too noisy); bench/run.sh is the measurement.
-# Takes about 2 minutes on 2 cores (most of it the LTO builds of the two executables).
+# CI step: the benchmarks in the four user builds bench/run.sh measures (g++ -O3 plain link: the tree .ci/run
+# built, reused; g++ -O2 plain link; g++ -O3 -flto; clang++ -O2 plain link), a short pass of each: every
+# member runs on every side (OCCT, the clone, Eigen where it has the operation) for a few iterations, and
+# callgrind counts the instructions of one cycle of inputs (256 calls per member and side). Instruction
+# counts do not depend on the machine's load, so they are held here: no member may run more than 1/0.95
+# times OCCT's instructions in any build. Timing is not asserted (CI machines are too noisy); a full
+# bench/run.sh is the measurement.
+# Takes about 4 minutes on 2 cores, most of it building three more trees.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 export DEBIAN_FRONTEND=noninteractive
-apt-get install -y -qq --no-install-recommends libbenchmark-dev >/dev/null
+apt-get install -y -qq --no-install-recommends libbenchmark-dev libeigen3-dev valgrind clang >/dev/null
 
+start=$(date +%s)
 build="${BUILD_DIR:-build}"   # the tree .ci/run configured; BUILD_DIR to try the step elsewhere
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_BUILD_BENCH=ON >/dev/null
-dir="$build/bench"
-total=0
-# Two executables, one per group of cases (bench/Bench_Cases.cxx says why), each smoke-tested;
-# each with the least number of members it must list.
-for spec in tkml_bench:100 tkml_bench_coverage:50; do
-  bench="${spec%:*}"
-  cmake --build "$build" -j2 --target "$bench" >/dev/null
-  members=$("$dir/$bench" --list | wc -l)
-  if [ "$members" -lt "${spec#*:}" ]; then
-    echo "$bench lists only $members members" >&2
-    exit 1
-  fi
-  # One short run of every benchmark on both sides (min_time tiny: a handful of iterations each).
-  "$dir/$bench" --benchmark_min_time=0.0001 --benchmark_filter=. --benchmark_format=json > "$dir/smoke-$bench.json"
-  runs=$(grep -c '"run_type": "iteration"' "$dir/smoke-$bench.json")
-  if [ "$runs" -ne $((2 * members)) ]; then
-    echo "$bench: expected $((2 * members)) benchmark runs (both sides of $members members), got $runs" >&2
-    exit 1
-  fi
-  # The instruction-count driver: a few calls of every member on both sides.
-  "$dir/$bench" --icount=16 >/dev/null
-  echo "$bench: $members members, both sides, a few iterations each, and the counting driver"
-  total=$((total + members))
-done
-# Together they cover every member once: no member in both, none lost.
-listed=$(for bench in tkml_bench tkml_bench_coverage; do "$dir/$bench" --list; done | cut -f2 | sort -u | wc -l)
-if [ "$listed" -ne "$total" ] || [ "$total" -lt 150 ]; then
-  echo "the two executables list $total members, $listed distinct" >&2
-  exit 1
-fi
-echo "benchmarks: $total members in both executables"
+work="${BENCH_WORK:-build-bench-ci}"
+PASSES=1 MIN_TIME=0.0001 ICOUNT_CALLS=256 SKIP_PLOT=1 \
+  bench/run.sh --work "$work" --reuse gcc-O3="$build" --check-instructions
+
+# Every member of every build ran on each of its sides, and at least as many members as today.
+python3 - "$work/results" <<'PY'
+import json, os, sys
+results = sys.argv[1]
+for line in open(os.path.join(results, "builds.tsv")):
+    name = line.split("\t")[0]
+    members = [l.rstrip("\n").split("\t") for l in open(os.path.join(results, name, "members.tsv")) if l.strip()]
+    expected = sum(len(m[3].split(",")) for m in members)
+    runs = [r for r in json.load(open(os.path.join(results, name, "pass1.json")))["benchmarks"]
+            if r.get("run_type", "iteration") == "iteration"]
+    eigen = sum(1 for m in members if "eigen" in m[3])
+    if len(members) < 186 or eigen < 70 or len(runs) != expected:
+        sys.exit(f"{name}: {len(members)} members ({eigen} with Eigen), {len(runs)} benchmark runs, {expected} expected")
+    print(f"{name}: {len(members)} members, {eigen} with Eigen, {len(runs)} benchmark runs, instructions counted")
+PY
+echo "benchmarks: four user builds in $(( $(date +%s) - start )) s"
