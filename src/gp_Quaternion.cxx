@@ -7,6 +7,15 @@
 #include <float.h>
 #include <math.h>
 
+// GCC's SLP vectoriser reads the four components of Normalize() as two 16-byte loads; a caller that has
+// just written them one by one (a copy, Scaled()) then waits for its stores to retire before they can be
+// forwarded. Scalar loads are forwarded at once. The arithmetic is the same either way.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TKMATHLITE_SCALAR_LOADS __attribute__((optimize("no-tree-slp-vectorize")))
+#else
+#define TKMATHLITE_SCALAR_LOADS
+#endif
+
 TKMATHLITE_NS_BEGIN
 
 namespace
@@ -447,7 +456,7 @@ void gp_Quaternion::StabilizeLength()
   }
 }
 
-void gp_Quaternion::Normalize()
+TKMATHLITE_SCALAR_LOADS void gp_Quaternion::Normalize()
 {
   // Too small a norm to divide by safely is first brought near 1 (the zero quaternion becomes the
   // identity); the components are read once and written once.
