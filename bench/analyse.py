@@ -2,6 +2,7 @@
 """TKMath-lite benchmarks: the results of one bench/run.sh run, every user build side by side.
 
 analyse.py --results DIR [--markdown OUT.md] [--plot-dir DIR] [--update-docs FILE ...] [--check-instructions]
+           [--check-builds NAME,...]
 
 DIR is what bench/run.sh wrote: builds.tsv (one line per user build: name, description, the target of the
 geometric mean over the core group or "-"), and per build a directory DIR/<name> with members.tsv
@@ -14,7 +15,7 @@ Ratios are OCCT / clone: above 1 the clone is faster. The targets: every member 
 instructions in every build; the geometric mean of the time ratios over the core group at least the build's
 target. The exit status is 0 whatever the numbers, unless --check-instructions is given: then 1 when a
 member's instruction ratio is below 0.95 in some build (instruction counts do not depend on the machine's
-load, so CI can hold them).
+load, so CI can hold them); --check-builds limits that to the builds named.
 
 --update-docs replaces, in each FILE, the text between "<!-- bench:NAME:begin -->" and
 "<!-- bench:NAME:end -->" by the generated block NAME: "summary" (the targets per build), "eigen" (time
@@ -309,6 +310,7 @@ def main():
     parser.add_argument("--plot-dir")
     parser.add_argument("--update-docs", nargs="*", default=[])
     parser.add_argument("--check-instructions", action="store_true")
+    parser.add_argument("--check-builds", help="comma-separated builds --check-instructions holds (default: all)")
     args = parser.parse_args()
 
     builds = [Build(args.results, spec) for spec in read_builds(args.results)]
@@ -330,7 +332,9 @@ def main():
     if args.update_docs:
         update_docs(args.update_docs, blocks)
     if args.check_instructions:
-        failed = [(b.name, m, v) for b in builds for m, v in (b.stats("i_ratio") or {"below": []})["below"]]
+        held = set(args.check_builds.split(",")) if args.check_builds else {b.name for b in builds}
+        failed = [(b.name, m, v) for b in builds if b.name in held
+                  for m, v in (b.stats("i_ratio") or {"below": []})["below"]]
         if failed:
             for name, m, v in failed:
                 print(f"{name}: {m} runs {1 / v:.2f} times OCCT's instructions (ratio {v:.2f} < {FLOOR})",

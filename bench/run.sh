@@ -2,7 +2,8 @@
 # TKMath-lite benchmarks: OCCT against the clone (and Eigen where it has the same operation), per member,
 # timed and counted, in the builds users make, all of them side by side in one report.
 #
-#   bench/run.sh [--builds NAME,NAME,...] [--work DIR] [--reuse NAME=BUILD_DIR] [--update-docs] [--check-instructions]
+#   bench/run.sh [--builds NAME,NAME,...] [--work DIR] [--reuse NAME=BUILD_DIR] [--update-docs]
+#              [--check-instructions [--check-builds NAME,...]]
 #
 # 1. configures and builds tkml_bench once per user build (below; a tree each under --work, default
 #    build-bench/ at the top of the tree): the library as it ships (its own flags, no LTO objects), the
@@ -42,7 +43,8 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --reuse) reuse["${2%%=*}"]="${2#*=}"; shift 2 ;;
     --update-docs) update_docs=1; shift ;;
-    --check-instructions) check=(--check-instructions); shift ;;
+    --check-instructions) check+=(--check-instructions); shift ;;
+    --check-builds) check+=(--check-builds "$2"); shift 2 ;;
     -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac

@@ -2,19 +2,16 @@
 
 #include "gp_XY.hxx"
 
+#include <cmath>
+
 TKMATHLITE_NS_BEGIN
 
 namespace
 {
-//! False only when |theA - theB| is certainly above theTolerance (a NaN difference passes).
+//! False only when |theA - theB| is certainly above theTolerance (a NaN difference passes); as gp_XYZ's.
 bool withinTolerance(const Standard_Real theA, const Standard_Real theB, const Standard_Real theTolerance)
 {
-  Standard_Real aGap = theA - theB;
-  if (aGap < 0)
-  {
-    aGap = -aGap;
-  }
-  return !(aGap > theTolerance);
+  return !(std::fabs(theA - theB) > theTolerance);
 }
 } // namespace
 

@@ -4,6 +4,8 @@
 
 #include "TKMathLite_Json.hxx"
 
+#include <cmath>
+
 TKMATHLITE_NS_BEGIN
 
 namespace
@@ -12,15 +14,11 @@ namespace
 const char* const kRecordName = "gp_XYZ";
 const Standard_Integer kCoordCount = 3;
 
-//! False only when |theA - theB| is certainly above theTolerance (a NaN difference passes).
+//! False only when |theA - theB| is certainly above theTolerance (a NaN difference passes). The answer is
+//! the same whether -0 is kept or made +0, so the magnitude is fabs (one instruction, no select).
 bool withinTolerance(const Standard_Real theA, const Standard_Real theB, const Standard_Real theTolerance)
 {
-  Standard_Real aGap = theA - theB;
-  if (aGap < 0)
-  {
-    aGap = -aGap;
-  }
-  return !(aGap > theTolerance);
+  return !(std::fabs(theA - theB) > theTolerance);
 }
 } // namespace
 
