@@ -101,9 +101,11 @@ inline const Data& Data::get()
 
 //! The rotation turning by theA about axis A, then by theB about the new axis B, then by theC about the
 //! newer axis C (axes 0, 1, 2 for X, Y, Z), as Eigen composes it: one AngleAxis per turn.
-template <int A, int B, int C> inline Quaterniond intrinsicRotation(const double theA, const double theB, const double theC)
+template <int A, int B, int C>
+inline Quaterniond intrinsicRotation(const double theA, const double theB, const double theC)
 {
-  return AngleAxisd(theA, Vector3d::Unit(A)) * AngleAxisd(theB, Vector3d::Unit(B)) * AngleAxisd(theC, Vector3d::Unit(C));
+  return AngleAxisd(theA, Vector3d::Unit(A)) * AngleAxisd(theB, Vector3d::Unit(B)) *
+         AngleAxisd(theC, Vector3d::Unit(C));
 }
 
 // ---------------------------------------------------------------- quaternions

@@ -63,8 +63,7 @@ std::vector<Pair> pairs()
     }
     aPairs[aFound->second].side[anEntry.side] = &anEntry;
   }
-  std::sort(aPairs.begin(), aPairs.end(),
-            [](const Pair& theA, const Pair& theB) { return theA.member < theB.member; });
+  std::sort(aPairs.begin(), aPairs.end(), [](const Pair& theA, const Pair& theB) { return theA.member < theB.member; });
   return aPairs;
 }
 

@@ -99,7 +99,7 @@ template <class T> inline void keep(T& theValue) { benchmark::DoNotOptimize(theV
       anIndex = (anIndex + 1) & bench::kInputMask;                                                                     \
     }                                                                                                                  \
   }                                                                                                                    \
-  static const bench::Registrar reg_##Id(#Id, Member, Group, BENCH_SIDE, &timed_##Id, &bench_drive_##Id);             \
+  static const bench::Registrar reg_##Id(#Id, Member, Group, BENCH_SIDE, &timed_##Id, &bench_drive_##Id);              \
   static inline __attribute__((always_inline)) void body_##Id(const Inputs& in, const std::size_t i)
 
 #endif
