@@ -75,7 +75,9 @@ do for [b = 1:blocks] {
   set size 1, panel
   set title sprintf("%s: %d members", group_name[b], n) font ",10"
   set yrange [n - 0.5:-0.5]
-  plot for [k = 1:builds] datafile index (b - 1) using (column(1 + 2 * k)):($0 + offset(k)):ytic(1) \
+  # The member names as tics at the row itself (an invisible series), the builds' points around it.
+  plot datafile index (b - 1) using (NaN):($0):ytic(1) with points notitle, \
+       for [k = 1:builds] datafile index (b - 1) using (column(1 + 2 * k)):($0 + offset(k)) \
          with points pt 7 ps 0.55 lc rgb colour[k] \
          title sprintf("%s (core geomean %.2f, all %.2f)", build_name[k], build_core[k], build_all[k]), \
        for [k = 1:builds] datafile index (b - 1) using (column(2 + 2 * k)):($0 + offset(k)) \
