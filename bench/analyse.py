@@ -189,14 +189,16 @@ def eigen_members(builds):
     return [m for m in builds[0].order if "eigen" in builds[0].rows[m]["sides"]]
 
 
+def build_cells(builds, member, cell):
+    """One table cell per build for a member: cell(row), or "-" where the build has no row for it."""
+    return [cell(b.rows[member]) if b.rows.get(member) else "-" for b in builds]
+
+
 def eigen_block(builds):
     head = "| operation (OCCT member) | " + " | ".join(f"{b.what.split(',')[0]}: OCCT / clone / Eigen" for b in builds) + " |"
     lines = [head, "| --- |" + " ---: |" * len(builds)]
     for m in eigen_members(builds):
-        cells = []
-        for b in builds:
-            r = b.rows.get(m)
-            cells.append(f"{num(r['t_occt'], 1)} / {num(r['t_clone'], 1)} / {num(r['t_eigen'], 1)}" if r else "-")
+        cells = build_cells(builds, m, lambda r: f"{num(r['t_occt'], 1)} / {num(r['t_clone'], 1)} / {num(r['t_eigen'], 1)}")
         lines.append(f"| `{m}` | " + " | ".join(cells) + " |")
     lines.append("")
     lines.append("Nanoseconds per call (smallest CPU time of the passes). Instructions per call of the three are in "
@@ -208,10 +210,7 @@ def members_block(builds):
     lines = ["| member | group | " + " | ".join(b.what.split(",")[0] for b in builds) + " |",
              "| --- | --- |" + " ---: |" * len(builds)]
     for m in builds[0].order:
-        cells = []
-        for b in builds:
-            r = b.rows.get(m)
-            cells.append(f"{num(r['t_ratio'], 2)} ({num(r['i_ratio'], 2)})" if r else "-")
+        cells = build_cells(builds, m, lambda r: f"{num(r['t_ratio'], 2)} ({num(r['i_ratio'], 2)})")
         lines.append(f"| `{m}` | {builds[0].rows[m]['group']} | " + " | ".join(cells) + " |")
     lines.append("")
     lines.append("OCCT / clone per member: time (instructions).")
