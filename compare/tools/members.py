@@ -88,6 +88,10 @@ def param_type(param):
     if param in ("", "void"):
         return None
     param = re.sub(r"^const\s+", "", param)
+    # a pointer to an array keeps its declarator without the name: double (*)[3]
+    param = re.sub(r"\(\s*\*\s*[A-Za-z_]\w*\s*\)", "(*)", param)
+    if param.endswith("]") and "(*)" in param:
+        return param
     # drop the parameter name: the last identifier, when something stands before it
     match = re.match(r"^(.*?[\w>\*&\s])\s*\b([A-Za-z_]\w*)\s*(\[\s*\d*\s*\])?$", param)
     if match and match.group(1).strip() and not match.group(1).strip().endswith("::"):
@@ -213,6 +217,13 @@ def members_of(path):
         last = end
     rest += text[last:]
     rest = re.sub(r"\b(TKMATHLITE_NS_BEGIN|TKMATHLITE_NS_END)\b", ";", rest)
+    # the functions of namespace TKMathLite (TKMathLite_Batch.hxx) are listed under their header like free ones
+    while True:
+        match = re.search(r"\bnamespace\s+TKMathLite\s*\{", rest)
+        if not match:
+            break
+        end = matching(rest, match.end() - 1, "{", "}")
+        rest = rest[: match.start()] + ";" + rest[match.end(): end - 1] + ";" + rest[end:]
     # the declarations of an extern "C" block are free functions like the others
     rest = re.sub(r'extern\s+"C"\s*\{', ";", rest)
     for decl in declarations(rest):

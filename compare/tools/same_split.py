@@ -8,7 +8,7 @@ symbols our archive defines. Header-inline functions leave no strong symbol in e
   - OCCT exports a member of a class this library provides, or a free function declared in an OCCT header
     this library provides, and our archive does not define it (we have it inline, or not at all);
 but for the "symbol" lines of not_provided.txt ("symbol+" lines: what we define and OCCT does not). A line
-there that no longer differs fails too. Helpers of our own (TKMathLite_*, anonymous namespaces) are left out.
+there that no longer differs fails too. Helpers of our own (TKMathLite_*, anonymous namespaces) and the batch functions (TKMathLite::) are left out.
 
     same_split.py <nm> <our archive> <OCCT inc dir> <our inc dir> <not_provided.txt> <OCCT library>...
 """
@@ -83,7 +83,7 @@ def main():
                     aFreeFunctions.add(normalised(aMember))
 
     ours = {aName for aName in strong_symbols(aNm, anArchive, False)
-            if not aName.startswith(("TKMathLite_", "(anonymous namespace)"))}
+            if not aName.startswith(("TKMathLite_", "TKMathLite::", "(anonymous namespace)"))}
     occt = set()
     for aLibrary in anOcctLibraries:
         occt |= strong_symbols(aNm, aLibrary, True)

@@ -1,0 +1,276 @@
+// TKMath-lite: the batch kernels of TKMathLite_Batch.hxx, written once over a lane type: one double (Lane1),
+// SSE2's two (Lane2, here) or AVX's four (Lane4, in TKMathLite_BatchAvx2.cxx). Every lane runs the very
+// operations of the scalar member, in its order, each rounded on its own (the library is compiled without
+// contraction and no lane type has a fused multiply-add), so every element gets the scalar member's bits.
+//
+// The kernels see plain numbers only (no gp type), so that the AVX2 translation unit includes no gp header, and
+// every function here has internal linkage: no inline function compiled with AVX2 code can then be emitted as a
+// shared symbol and picked by the linker for a caller on a CPU without AVX2 (the parameter types are data only).
+// Arrays are rows of three doubles (x, y, z) or four (x, y, z, w); a kernel reads a block of lanes before it
+// writes that block, so the output may be the input itself or lie before it (TKMathLite_Batch.cxx takes the
+// other overlaps element by element, backwards).
+#ifndef TKMathLite_BatchKernels_hxx
+#define TKMathLite_BatchKernels_hxx
+
+#include "Standard_Macro.hxx"
+
+#include <cstddef>
+#include <type_traits>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <emmintrin.h>
+#define TKMATHLITE_BATCH_X86 1
+#endif
+
+TKMATHLITE_NS_BEGIN
+
+namespace TKMathLite_BatchKernels
+{
+
+//! What a gp_Trsf applies, as plain numbers: its (vectorial) matrix row by row, translation and scale factor.
+struct Affine
+{
+  double m[9];
+  double t[3];
+  double s;
+  bool scaled;  //!< s != 1 (gp_Trsf::Transforms multiplies by s only then)
+  bool flipped; //!< s < 0 (gp_Dir::Transform reverses the direction then)
+};
+
+//! What gp_Quaternion::Multiply(gp_Vec) uses of the quaternion: its components and 1 / SquareNorm().
+struct Rotation
+{
+  double x, y, z, w, k;
+};
+
+//! The kinds of work one call does on rows of three; TKMathLite_Batch.cxx picks one from the form.
+enum class RowWork
+{
+  Translate,    //!< c + t
+  ScaleShift,   //!< c * s + t
+  ReverseShift, //!< -c + t
+  Affine,       //!< M c, times s if scaled, + t (gp_Trsf::Transforms)
+  Reverse,      //!< -c
+  Scale,        //!< c * s
+  Linear,       //!< M c
+  Direction,    //!< M c, divided by its modulus, reversed if flipped (gp_Dir::Transform)
+  Rotate        //!< gp_Quaternion::Multiply(gp_Vec)
+};
+
+namespace
+{
+
+//! One double: the element-by-element tail of every kernel, and the whole of it without SIMD.
+struct Lane1
+{
+  static const std::size_t kWidth = 1;
+  double v;
+};
+inline Lane1 operator+(Lane1 a, Lane1 b) { return Lane1{a.v + b.v}; }
+inline Lane1 operator-(Lane1 a, Lane1 b) { return Lane1{a.v - b.v}; }
+inline Lane1 operator*(Lane1 a, Lane1 b) { return Lane1{a.v * b.v}; }
+inline Lane1 operator/(Lane1 a, Lane1 b) { return Lane1{a.v / b.v}; }
+inline Lane1 negated(Lane1 a) { return Lane1{-a.v}; }
+inline Lane1 squareRoot(Lane1 a) { return Lane1{__builtin_sqrt(a.v)}; }
+inline Lane1 splat(Lane1*, double a) { return Lane1{a}; }
+inline void load3(const double* p, Lane1& x, Lane1& y, Lane1& z)
+{
+  x.v = p[0];
+  y.v = p[1];
+  z.v = p[2];
+}
+inline void store3(double* p, Lane1 x, Lane1 y, Lane1 z)
+{
+  p[0] = x.v;
+  p[1] = y.v;
+  p[2] = z.v;
+}
+
+#if defined(TKMATHLITE_BATCH_X86)
+//! SSE2's two doubles: two rows of three, regrouped into x, y and z lanes.
+struct Lane2
+{
+  static const std::size_t kWidth = 2;
+  __m128d v;
+};
+inline Lane2 operator+(Lane2 a, Lane2 b) { return Lane2{_mm_add_pd(a.v, b.v)}; }
+inline Lane2 operator-(Lane2 a, Lane2 b) { return Lane2{_mm_sub_pd(a.v, b.v)}; }
+inline Lane2 operator*(Lane2 a, Lane2 b) { return Lane2{_mm_mul_pd(a.v, b.v)}; }
+inline Lane2 operator/(Lane2 a, Lane2 b) { return Lane2{_mm_div_pd(a.v, b.v)}; }
+inline Lane2 negated(Lane2 a) { return Lane2{_mm_xor_pd(a.v, _mm_set1_pd(-0.0))}; }
+inline Lane2 squareRoot(Lane2 a) { return Lane2{_mm_sqrt_pd(a.v)}; }
+inline Lane2 splat(Lane2*, double a) { return Lane2{_mm_set1_pd(a)}; }
+// Rows (x0 y0 z0)(x1 y1 z1) are the pairs [x0 y0] [z0 x1] [y1 z1].
+inline void load3(const double* p, Lane2& x, Lane2& y, Lane2& z)
+{
+  const __m128d a = _mm_loadu_pd(p);
+  const __m128d b = _mm_loadu_pd(p + 2);
+  const __m128d c = _mm_loadu_pd(p + 4);
+  x.v = _mm_shuffle_pd(a, b, 2);
+  y.v = _mm_shuffle_pd(a, c, 1);
+  z.v = _mm_shuffle_pd(b, c, 2);
+}
+inline void store3(double* p, Lane2 x, Lane2 y, Lane2 z)
+{
+  _mm_storeu_pd(p, _mm_shuffle_pd(x.v, y.v, 0));
+  _mm_storeu_pd(p + 2, _mm_shuffle_pd(z.v, x.v, 2));
+  _mm_storeu_pd(p + 4, _mm_shuffle_pd(y.v, z.v, 3));
+}
+#endif
+
+//! Applies theOp to every row of three of theIn, writing theOut: blocks of L's width, then one by one.
+template <class L, class Op>
+inline void forEachRow(const Op& theOp, const double* theIn, double* theOut, const std::size_t theCount)
+{
+  std::size_t anI = 0;
+  for (; anI + L::kWidth <= theCount; anI += L::kWidth)
+  {
+    L x, y, z;
+    load3(theIn + 3 * anI, x, y, z);
+    theOp(x, y, z);
+    store3(theOut + 3 * anI, x, y, z);
+  }
+  for (; anI < theCount; ++anI)
+  {
+    Lane1 x, y, z;
+    load3(theIn + 3 * anI, x, y, z);
+    theOp(x, y, z);
+    store3(theOut + 3 * anI, x, y, z);
+  }
+}
+
+//! The matrix product of gp_XYZ::Multiply(gp_Mat): each row of M against (x, y, z), left to right.
+template <class L> inline void multiplyMatrix(const double* theM, L& x, L& y, L& z)
+{
+  L* const aTag = nullptr;
+  const L aX = splat(aTag, theM[0]) * x + splat(aTag, theM[1]) * y + splat(aTag, theM[2]) * z;
+  const L aY = splat(aTag, theM[3]) * x + splat(aTag, theM[4]) * y + splat(aTag, theM[5]) * z;
+  z = splat(aTag, theM[6]) * x + splat(aTag, theM[7]) * y + splat(aTag, theM[8]) * z;
+  x = aX;
+  y = aY;
+}
+
+//! (x, y, z) + theT, coordinate by coordinate (gp_XYZ::Add).
+template <class L> inline void shift(const double* theT, L& x, L& y, L& z)
+{
+  L* const aTag = nullptr;
+  x = x + splat(aTag, theT[0]);
+  y = y + splat(aTag, theT[1]);
+  z = z + splat(aTag, theT[2]);
+}
+
+//! (x, y, z) * theS (gp_XYZ::Multiply(Standard_Real)).
+template <class L> inline void scale(const double theS, L& x, L& y, L& z)
+{
+  const L aS = splat(static_cast<L*>(nullptr), theS);
+  x = x * aS;
+  y = y * aS;
+  z = z * aS;
+}
+
+//! -(x, y, z), the signs flipped (gp_XYZ::Reverse).
+template <class L> inline void reverse(L& x, L& y, L& z)
+{
+  x = negated(x);
+  y = negated(y);
+  z = negated(z);
+}
+
+//! Runs one kind of work over theCount rows with lane type L.
+template <class L>
+inline void runRows(const RowWork theWork, const Affine& theA, const Rotation& theR, const double* theIn,
+                    double* theOut, const std::size_t theCount)
+{
+  switch (theWork)
+  {
+  case RowWork::Translate:
+    forEachRow<L>([&theA](auto& x, auto& y, auto& z) { shift(theA.t, x, y, z); }, theIn, theOut, theCount);
+    break;
+  case RowWork::ScaleShift:
+    forEachRow<L>(
+        [&theA](auto& x, auto& y, auto& z)
+        {
+          scale(theA.s, x, y, z);
+          shift(theA.t, x, y, z);
+        },
+        theIn, theOut, theCount);
+    break;
+  case RowWork::ReverseShift:
+    forEachRow<L>(
+        [&theA](auto& x, auto& y, auto& z)
+        {
+          reverse(x, y, z);
+          shift(theA.t, x, y, z);
+        },
+        theIn, theOut, theCount);
+    break;
+  case RowWork::Affine:
+    forEachRow<L>(
+        [&theA](auto& x, auto& y, auto& z)
+        {
+          multiplyMatrix(theA.m, x, y, z);
+          if (theA.scaled)
+          {
+            scale(theA.s, x, y, z);
+          }
+          shift(theA.t, x, y, z);
+        },
+        theIn, theOut, theCount);
+    break;
+  case RowWork::Reverse:
+    forEachRow<L>([](auto& x, auto& y, auto& z) { reverse(x, y, z); }, theIn, theOut, theCount);
+    break;
+  case RowWork::Scale:
+    forEachRow<L>([&theA](auto& x, auto& y, auto& z) { scale(theA.s, x, y, z); }, theIn, theOut, theCount);
+    break;
+  case RowWork::Linear:
+    forEachRow<L>([&theA](auto& x, auto& y, auto& z) { multiplyMatrix(theA.m, x, y, z); }, theIn, theOut, theCount);
+    break;
+  case RowWork::Direction:
+    forEachRow<L>(
+        [&theA](auto& x, auto& y, auto& z)
+        {
+          multiplyMatrix(theA.m, x, y, z);
+          const auto aLength = squareRoot(x * x + y * y + z * z);
+          x = x / aLength;
+          y = y / aLength;
+          z = z / aLength;
+          if (theA.flipped)
+          {
+            reverse(x, y, z);
+          }
+        },
+        theIn, theOut, theCount);
+    break;
+  case RowWork::Rotate:
+    forEachRow<L>(
+        [&theR](auto& x, auto& y, auto& z)
+        {
+          using T = typename std::remove_reference<decltype(x)>::type;
+          T* const aTag = nullptr;
+          const T qx = splat(aTag, theR.x);
+          const T qy = splat(aTag, theR.y);
+          const T qz = splat(aTag, theR.z);
+          const T qw = splat(aTag, theR.w);
+          // The pure quaternion (x, y, z, 0) times q, then q times that, vector part only.
+          const T px = x * qw + z * qy - y * qz;
+          const T py = y * qw + x * qz - z * qx;
+          const T pz = z * qw + y * qx - x * qy;
+          const T pw = x * qx + y * qy + z * qz;
+          x = qw * px + qx * pw + qy * pz - qz * py;
+          y = qw * py + qy * pw + qz * px - qx * pz;
+          z = qw * pz + qz * pw + qx * py - qy * px;
+          scale(theR.k, x, y, z);
+        },
+        theIn, theOut, theCount);
+    break;
+  }
+}
+
+} // namespace
+
+} // namespace TKMathLite_BatchKernels
+
+TKMATHLITE_NS_END
+
+#endif
