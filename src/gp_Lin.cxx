@@ -19,8 +19,9 @@ Standard_Real gp_Lin::Distance(const gp_Lin& theOther) const
   {
     return theOther.Distance(pos.Location());
   }
-  // Otherwise the offset between the two origins, projected on the common normal.
-  const gp_Dir aNormal = pos.Direction().Crossed(theOther.pos.Direction());
+  // Otherwise the offset between the two origins, projected on the common normal. The normal is bound by
+  // reference: g++ then keeps it in registers, where a named copy made it go through the stack.
+  const gp_Dir& aNormal = pos.Direction().Crossed(theOther.pos.Direction());
   const gp_Vec anOffset(pos.Location(), theOther.pos.Location());
   const Standard_Real aProjection =
       anOffset.X() * aNormal.X() + anOffset.Y() * aNormal.Y() + anOffset.Z() * aNormal.Z();
