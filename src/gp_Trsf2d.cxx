@@ -62,65 +62,61 @@ enum ProductBranch
   kGeneral //!< every other pair: gp_Ax2Mirror, gp_Other and values outside the enumeration included
 };
 
-ProductBranch productBranch(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
+//! The first rule, in the order of ProductBranch, that holds for the pair. Written as a switch on this object's
+//! form, each case testing only the rules its form can meet (the same answer as the ordered chain, for every
+//! pair, values outside the enumeration included); forced inline, so that each returned rule leads straight to
+//! its body. A chain of tests, a call and a table jump cost a fifth of the small products.
+TKMATHLITE_ALWAYS_INLINE ProductBranch productBranch(const gp_TrsfForm theMine, const gp_TrsfForm theTheirs)
 {
   if (theTheirs == gp_Identity)
   {
     return kKeepThis;
   }
-  if (theMine == gp_Identity)
+  switch (theMine)
   {
+  case gp_Identity:
     return kCopyOther;
+  case gp_Rotation:
+  case gp_Ax1Mirror:
+  case gp_CompoundTrsf:
+    if (theTheirs == theMine && theMine != gp_CompoundTrsf)
+    {
+      return theMine == gp_Rotation ? kRotationRotation : kAx1MirrorAx1Mirror;
+    }
+    if (theTheirs == gp_Translation)
+    {
+      return kRotationLikeTranslation;
+    }
+    return isHomothety(theTheirs) ? kRotationLikeHomothety : kGeneral;
+  case gp_Translation:
+    if (theTheirs == gp_Translation)
+    {
+      return kTranslationTranslation;
+    }
+    if (isRotationLike(theTheirs))
+    {
+      return kTranslationRotationLike;
+    }
+    return isHomothety(theTheirs) ? kTranslationHomothety : kGeneral;
+  case gp_Scale:
+  case gp_PntMirror:
+    if (theTheirs == theMine)
+    {
+      return theMine == gp_Scale ? kScaleScale : kPntMirrorPntMirror;
+    }
+    if (theTheirs == gp_Translation)
+    {
+      return kHomothetyTranslation;
+    }
+    if (isHomothety(theTheirs))
+    {
+      return kHomothetyHomothety;
+    }
+    return isRotationLike(theTheirs) ? kHomothetyRotationLike : kGeneral;
+  default:
+    // gp_Ax2Mirror, gp_Other and values outside the enumeration: no rule but the general one names them.
+    return kGeneral;
   }
-  if (theMine == gp_Rotation && theTheirs == gp_Rotation)
-  {
-    return kRotationRotation;
-  }
-  if (theMine == gp_Translation && theTheirs == gp_Translation)
-  {
-    return kTranslationTranslation;
-  }
-  if (theMine == gp_Scale && theTheirs == gp_Scale)
-  {
-    return kScaleScale;
-  }
-  if (theMine == gp_PntMirror && theTheirs == gp_PntMirror)
-  {
-    return kPntMirrorPntMirror;
-  }
-  if (theMine == gp_Ax1Mirror && theTheirs == gp_Ax1Mirror)
-  {
-    return kAx1MirrorAx1Mirror;
-  }
-  if (isRotationLike(theMine) && theTheirs == gp_Translation)
-  {
-    return kRotationLikeTranslation;
-  }
-  if (isHomothety(theMine) && theTheirs == gp_Translation)
-  {
-    return kHomothetyTranslation;
-  }
-  if (theMine == gp_Translation && isRotationLike(theTheirs))
-  {
-    return kTranslationRotationLike;
-  }
-  if (theMine == gp_Translation && isHomothety(theTheirs))
-  {
-    return kTranslationHomothety;
-  }
-  if (isHomothety(theMine) && isHomothety(theTheirs))
-  {
-    return kHomothetyHomothety;
-  }
-  if (isRotationLike(theMine) && isHomothety(theTheirs))
-  {
-    return kRotationLikeHomothety;
-  }
-  if (isRotationLike(theTheirs) && isHomothety(theMine))
-  {
-    return kHomothetyRotationLike;
-  }
-  return kGeneral;
 }
 
 //! Gram-Schmidt on two plane vectors in place: theA normalised, theB made normal to it and normalised (both
@@ -141,9 +137,13 @@ void gp_Trsf2d::SetMirror(const gp_Ax2d& theA)
   const Standard_Real aY0 = theA.Location().Y();
   myForm = gp_Ax1Mirror;
   myScale = -1.0;
-  // I - 2 d d^T, which with the scale -1 is the reflection in the line.
-  myMatrix.SetCol(1, gp_XY(1.0 - (2.0 * aVx) * aVx, ((-2.0) * aVx) * aVy));
-  myMatrix.SetCol(2, gp_XY(((-2.0) * aVx) * aVy, 1.0 - (2.0 * aVy) * aVy));
+  // I - 2 d d^T, which with the scale -1 is the reflection in the line (written in place: the entries are
+  // plain copies, a call to SetCol per column would only cost time).
+  const Standard_Real aMixed = ((-2.0) * aVx) * aVy;
+  myMatrix.myMat[0][0] = 1.0 - (2.0 * aVx) * aVx;
+  myMatrix.myMat[1][0] = aMixed;
+  myMatrix.myMat[0][1] = aMixed;
+  myMatrix.myMat[1][1] = 1.0 - (2.0 * aVy) * aVy;
   myLoc.SetCoord((-2.0) * ((aVx * aVx - 1.0) * aX0 + (aVx * aVy) * aY0),
                  (-2.0) * ((aVx * aVy) * aX0 + (aVy * aVy - 1.0) * aY0));
 }
@@ -155,7 +155,12 @@ void gp_Trsf2d::SetTransformation(const gp_Ax2d& theFromSystem1, const gp_Ax2d& 
   // Then the frame theFromSystem1 (its axes as columns) applied first.
   const Standard_Real aE = theFromSystem1.Direction().X();
   const Standard_Real aF = theFromSystem1.Direction().Y();
-  const gp_Mat2d aFromAxes(gp_XY(aE, aF), gp_XY(-aF, aE));
+  // Its columns (aE, aF) and (-aF, aE), set in place rather than through the out-of-line constructor.
+  gp_Mat2d aFromAxes;
+  aFromAxes.myMat[0][0] = aE;
+  aFromAxes.myMat[1][0] = aF;
+  aFromAxes.myMat[0][1] = -aF;
+  aFromAxes.myMat[1][1] = aE;
   gp_XY aFromOrigin = theFromSystem1.Location().XY();
   aFromOrigin.Multiply(myMatrix);
   myLoc.Add(aFromOrigin);
@@ -168,10 +173,12 @@ void gp_Trsf2d::SetTransformation(const gp_Ax2d& theToSystem)
   const Standard_Real aB = theToSystem.Direction().Y();
   myForm = gp_CompoundTrsf;
   myScale = 1.0;
-  myMatrix.SetCol(1, gp_XY(aA, aB));
-  myMatrix.SetCol(2, gp_XY(-aB, aA));
+  // The matrix of columns (aA, aB) and (-aB, aA), transposed: its rows are these, set in place.
+  myMatrix.myMat[0][0] = aA;
+  myMatrix.myMat[0][1] = aB;
+  myMatrix.myMat[1][0] = -aB;
+  myMatrix.myMat[1][1] = aA;
   myLoc = theToSystem.Location().XY();
-  myMatrix.Transpose();
   myLoc.Multiply(myMatrix);
   myLoc.Reverse();
 }
@@ -723,16 +730,18 @@ void gp_Trsf2d::SetValues(const Standard_Real a11, const Standard_Real a12, cons
 
 void gp_Trsf2d::Orthogonalize()
 {
-  gp_Mat2d aResult = myMatrix;
-  gp_XY aFirst = aResult.Column(1);
-  gp_XY aSecond = aResult.Column(2);
+  // The columns, then the rows of the result, read and written in place (plain copies: calls to Column,
+  // SetCols, Row and SetRows would only cost time). myMatrix changes only once both passes succeeded.
+  gp_XY aFirst(myMatrix.myMat[0][0], myMatrix.myMat[1][0]);
+  gp_XY aSecond(myMatrix.myMat[0][1], myMatrix.myMat[1][1]);
   orthonormalise(aFirst, aSecond);
-  aResult.SetCols(aFirst, aSecond);
-  aFirst = aResult.Row(1);
-  aSecond = aResult.Row(2);
-  orthonormalise(aFirst, aSecond);
-  aResult.SetRows(aFirst, aSecond);
-  myMatrix = aResult;
+  gp_XY aRow1(aFirst.X(), aSecond.X());
+  gp_XY aRow2(aFirst.Y(), aSecond.Y());
+  orthonormalise(aRow1, aRow2);
+  myMatrix.myMat[0][0] = aRow1.X();
+  myMatrix.myMat[0][1] = aRow1.Y();
+  myMatrix.myMat[1][0] = aRow2.X();
+  myMatrix.myMat[1][1] = aRow2.Y();
 }
 
 TKMATHLITE_NS_END
