@@ -41,9 +41,18 @@ void gp_Mat2d::SetCols(const gp_XY& theCol1, const gp_XY& theCol2)
 
 void gp_Mat2d::SetRow(const Standard_Integer theRow, const gp_XY& theValue)
 {
-  const int aRow = clampedIndex(theRow);
-  myMat[aRow][0] = theValue.X();
-  myMat[aRow][1] = theValue.Y();
+  // A branch per row rather than a computed index: the row is one 16-byte store either way, and the branch
+  // saves the index arithmetic.
+  if (theRow == 1)
+  {
+    myMat[0][0] = theValue.X();
+    myMat[0][1] = theValue.Y();
+  }
+  else
+  {
+    myMat[1][0] = theValue.X();
+    myMat[1][1] = theValue.Y();
+  }
 }
 
 void gp_Mat2d::SetRows(const gp_XY& theRow1, const gp_XY& theRow2)
@@ -64,8 +73,12 @@ gp_XY gp_Mat2d::Diagonal() const { return gp_XY(myMat[0][0], myMat[1][1]); }
 
 gp_XY gp_Mat2d::Row(const Standard_Integer theRow) const
 {
-  const int aRow = clampedIndex(theRow);
-  return gp_XY(myMat[aRow][0], myMat[aRow][1]);
+  // A branch per row, as in SetRow.
+  if (theRow == 1)
+  {
+    return gp_XY(myMat[0][0], myMat[0][1]);
+  }
+  return gp_XY(myMat[1][0], myMat[1][1]);
 }
 
 void gp_Mat2d::Invert()
