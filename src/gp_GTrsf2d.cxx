@@ -13,6 +13,28 @@
 
 TKMATHLITE_NS_BEGIN
 
+namespace
+{
+//! theThis composed with theOther (after it, or before it with theIsPre) as gp_Trsf2d: both must be similarities
+//! (Trsf2d() throws otherwise, this one's checked first). Kept out of line: inlined into Multiply, the loads of
+//! this one's matrix it shares with the affine branch are hoisted above the test of the form, and that branch then
+//! reads the matrix 16 bytes across two of its entries, which stalls when the object was just copied.
+Standard_NOINLINE void composeSimilarities(gp_GTrsf2d& theThis, const gp_GTrsf2d& theOther, const bool theIsPre)
+{
+  gp_Trsf2d aThis = theThis.Trsf2d();
+  const gp_Trsf2d anOther = theOther.Trsf2d();
+  if (theIsPre)
+  {
+    aThis.PreMultiply(anOther);
+  }
+  else
+  {
+    aThis.Multiply(anOther);
+  }
+  theThis.SetTrsf2d(aThis);
+}
+} // namespace
+
 void gp_GTrsf2d::SetAffinity(const gp_Ax2d& theA, const Standard_Real theRatio)
 {
   // M = r I + (1 - r) d d^T with d the axis direction; t makes the axis location a fixed point.
@@ -104,10 +126,7 @@ void gp_GTrsf2d::Multiply(const gp_GTrsf2d& theT)
     myMatrix.Multiply(theT.myMatrix);
     return;
   }
-  gp_Trsf2d aThis = Trsf2d();
-  const gp_Trsf2d anOther = theT.Trsf2d();
-  aThis.Multiply(anOther);
-  SetTrsf2d(aThis);
+  composeSimilarities(*this, theT, false);
 }
 
 void gp_GTrsf2d::PreMultiply(const gp_GTrsf2d& theT)
@@ -121,10 +140,7 @@ void gp_GTrsf2d::PreMultiply(const gp_GTrsf2d& theT)
     myMatrix.PreMultiply(theT.myMatrix);
     return;
   }
-  gp_Trsf2d aThis = Trsf2d();
-  const gp_Trsf2d anOther = theT.Trsf2d();
-  aThis.PreMultiply(anOther);
-  SetTrsf2d(aThis);
+  composeSimilarities(*this, theT, true);
 }
 
 void gp_GTrsf2d::Power(const Standard_Integer theN)
