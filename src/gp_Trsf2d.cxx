@@ -301,27 +301,26 @@ Standard_Real gp_Trsf2d::RotationPart() const { return ATan2(myMatrix.myMat[1][0
 
 void gp_Trsf2d::Invert()
 {
-  switch (myForm)
+  // The identity, then the forms that only negate the translation; the scale and every other form share the
+  // check of the factor, which is all they do alike.
+  const gp_TrsfForm aForm = myForm;
+  if (aForm == gp_Identity)
   {
-  case gp_Identity:
-    break;
-  case gp_Translation:
-  case gp_PntMirror:
+    return;
+  }
+  if (aForm == gp_Translation || aForm == gp_PntMirror)
+  {
     myLoc.Reverse();
-    break;
-  case gp_Scale:
-    checkScaleNotNull(myScale);
-    myScale = 1.0 / myScale;
-    myLoc.Multiply(-myScale);
-    break;
-  default:
-    checkScaleNotNull(myScale);
-    myScale = 1.0 / myScale;
+    return;
+  }
+  checkScaleNotNull(myScale);
+  myScale = 1.0 / myScale;
+  if (aForm != gp_Scale)
+  {
     myMatrix.Transpose();
     myLoc.Multiply(myMatrix);
-    myLoc.Multiply(-myScale);
-    break;
   }
+  myLoc.Multiply(-myScale);
 }
 
 void gp_Trsf2d::Multiply(const gp_Trsf2d& theT)
