@@ -337,10 +337,10 @@ TEST_P(TKMathLite_Batch, OverlappingRows)
       const std::size_t anInAt = 6;
       std::memcpy(aBuffer.data() + anInAt, aCoords.data(), 3 * aCount * sizeof(double));
       std::vector<double> anExpected = aBuffer;
-      std::vector<double> aSeparate(3 * aCount);
+      std::vector<double> aSeparate(3 * aCount + 3); // never empty: data() is then never null
       TKMathLite::TransformPoints(aT, reinterpret_cast<const double(*)[3]>(aBuffer.data() + anInAt),
                                   reinterpret_cast<double(*)[3]>(aSeparate.data()), aCount);
-      std::memcpy(anExpected.data() + anInAt + aShift, aSeparate.data(), aSeparate.size() * sizeof(double));
+      std::memcpy(anExpected.data() + anInAt + aShift, aSeparate.data(), 3 * aCount * sizeof(double));
       TKMathLite::TransformPoints(aT, reinterpret_cast<const double(*)[3]>(aBuffer.data() + anInAt),
                                   reinterpret_cast<double(*)[3]>(aBuffer.data() + anInAt + aShift), aCount);
       for (std::size_t anI = 0; anI < aBuffer.size(); ++anI)
