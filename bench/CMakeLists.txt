@@ -45,3 +45,8 @@ target_link_libraries(tkml_bench PRIVATE benchmark::benchmark tkml_bench_clone_l
 # Linked as the user code was compiled: with -flto in a TKMATHLITE_USER_LTO build. The library's objects carry
 # no LTO code (TKMATHLITE_LTO is off), so, as OCCT's in libTKMath.so, its members stay calls.
 tkmathlite_user_code(tkml_bench)
+
+# Every gp function OCCT's library exports has a case (bench/covers_out_of_line.py says how names are matched).
+add_test(NAME bench.covers_out_of_line_members
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/covers_out_of_line.py $<TARGET_FILE:tkml_bench>
+          $<TARGET_FILE:TKMath>)

@@ -22,6 +22,9 @@ work="${BENCH_WORK:-build-bench-ci}"
 PASSES=1 MIN_TIME=0.0001 ICOUNT_CALLS=256 SKIP_PLOT=1 \
   bench/run.sh --work "$work" --reuse gcc-O3="$build" --check-instructions --check-builds gcc-O3,gcc-O2,gcc-O3-flto
 
+# Every gp function OCCT compiles out of line has a case.
+ctest --test-dir "$build" -R '^bench[.]' --output-on-failure
+
 # Every member of every build ran on each of its sides, and at least as many members as today.
 python3 - "$work/results" <<'PY'
 import json, os, sys
@@ -33,7 +36,7 @@ for line in open(os.path.join(results, "builds.tsv")):
     runs = [r for r in json.load(open(os.path.join(results, name, "pass1.json")))["benchmarks"]
             if r.get("run_type", "iteration") == "iteration"]
     eigen = sum(1 for m in members if "eigen" in m[3])
-    if len(members) < 186 or eigen < 70 or len(runs) != expected:
+    if len(members) < 355 or eigen < 70 or len(runs) != expected:
         sys.exit(f"{name}: {len(members)} members ({eigen} with Eigen), {len(runs)} benchmark runs, {expected} expected")
     print(f"{name}: {len(members)} members, {eigen} with Eigen, {len(runs)} benchmark runs, instructions counted")
 PY
