@@ -7,8 +7,11 @@
 
 #include "Standard_ConstructionError.hxx"
 #include "TKMathLite_Json.hxx"
+#include "TKMathLite_SimilarityProducts.hxx"
 
 TKMATHLITE_NS_BEGIN
+
+using namespace TKMathLite_SimilarityProducts;
 
 namespace
 {
@@ -103,10 +106,10 @@ void gp_GTrsf::Multiply(const gp_GTrsf& theT)
     myMatrix.Multiply(theT.myMatrix);
     return;
   }
-  gp_Trsf aThis = Trsf();
-  const gp_Trsf anOther = theT.Trsf();
-  aThis.Multiply(anOther);
-  SetTrsf(aThis);
+  // Both are similarities: gp_Trsf's product on the fields themselves (theT may be this object: each of its
+  // fields is read before the same field of this is written).
+  multiplySimilarity(Similarity{myForm, myScale, myMatrix, myMatrix.myMat, myLoc},
+                     ConstSimilarity{theT.myForm, theT.myScale, theT.myMatrix, theT.myMatrix.myMat, theT.myLoc});
 }
 
 void gp_GTrsf::PreMultiply(const gp_GTrsf& theT)
@@ -120,10 +123,17 @@ void gp_GTrsf::PreMultiply(const gp_GTrsf& theT)
     myMatrix.PreMultiply(theT.myMatrix);
     return;
   }
-  gp_Trsf aThis = Trsf();
-  const gp_Trsf anOther = theT.Trsf();
-  aThis.PreMultiply(anOther);
-  SetTrsf(aThis);
+  // Both are similarities: gp_Trsf's product on the fields themselves, with theT taken as a separate object
+  // even when it is this one (its value before the product, as for two gp_Trsf copies).
+  if (&theT == this)
+  {
+    const gp_GTrsf aCopy = theT;
+    PreMultiply(aCopy);
+    return;
+  }
+  preMultiplySimilarity(Similarity{myForm, myScale, myMatrix, myMatrix.myMat, myLoc},
+                        ConstSimilarity{theT.myForm, theT.myScale, theT.myMatrix, theT.myMatrix.myMat, theT.myLoc},
+                        false);
 }
 
 void gp_GTrsf::Power(const Standard_Integer theN)
