@@ -31,7 +31,14 @@ namespace
 struct Lane4
 {
   static const std::size_t kWidth = 4;
+  static const bool kCanStream = true;
   __m256d v;
+
+  //! theValue in every lane.
+  static Lane4 splat(const double theValue) { return Lane4{_mm256_set1_pd(theValue)}; }
+
+  //! Orders the streaming stores before every later store, as ordinary stores are (after stream3).
+  static void fence() { _mm_sfence(); }
 };
 inline Lane4 operator+(Lane4 a, Lane4 b) { return Lane4{_mm256_add_pd(a.v, b.v)}; }
 inline Lane4 operator-(Lane4 a, Lane4 b) { return Lane4{_mm256_sub_pd(a.v, b.v)}; }
@@ -39,7 +46,6 @@ inline Lane4 operator*(Lane4 a, Lane4 b) { return Lane4{_mm256_mul_pd(a.v, b.v)}
 inline Lane4 operator/(Lane4 a, Lane4 b) { return Lane4{_mm256_div_pd(a.v, b.v)}; }
 inline Lane4 negated(Lane4 a) { return Lane4{_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))}; }
 inline Lane4 squareRoot(Lane4 a) { return Lane4{_mm256_sqrt_pd(a.v)}; }
-inline Lane4 splat(Lane4*, double a) { return Lane4{_mm256_set1_pd(a)}; }
 
 // Rows 0..3 are the pairs [x0 y0] [z0 x1] [y1 z1] [x2 y2] [z2 x3] [y3 z3]; pairs k and k + 3 share a register
 // (A = [x0 y0 | x2 y2], B = [z0 x1 | z2 x3], C = [y1 z1 | y3 z3]), and within each half the lanes regroup as
@@ -57,17 +63,33 @@ inline void load3(const double* p, Lane4& x, Lane4& y, Lane4& z)
   y.v = _mm256_shuffle_pd(a, c, 0x5);
   z.v = _mm256_shuffle_pd(b, c, 0xA);
 }
-inline void store3(double* p, Lane4 x, Lane4 y, Lane4 z)
+// The twelve doubles of four rows in memory order: [x0 y0 z0 x1] = (A.lo, B.lo), [y1 z1 x2 y2] = (C.lo, A.hi),
+// [z2 x3 y3 z3] = (B.hi, C.hi).
+inline void regroup3(Lane4 x, Lane4 y, Lane4 z, __m256d& theFirst, __m256d& theSecond, __m256d& theThird)
 {
   const __m256d a = _mm256_shuffle_pd(x.v, y.v, 0x0);
   const __m256d b = _mm256_shuffle_pd(z.v, x.v, 0xA);
   const __m256d c = _mm256_shuffle_pd(y.v, z.v, 0xF);
-  _mm_storeu_pd(p, _mm256_castpd256_pd128(a));
-  _mm_storeu_pd(p + 2, _mm256_castpd256_pd128(b));
-  _mm_storeu_pd(p + 4, _mm256_castpd256_pd128(c));
-  _mm_storeu_pd(p + 6, _mm256_extractf128_pd(a, 1));
-  _mm_storeu_pd(p + 8, _mm256_extractf128_pd(b, 1));
-  _mm_storeu_pd(p + 10, _mm256_extractf128_pd(c, 1));
+  theFirst = _mm256_permute2f128_pd(a, b, 0x20);
+  theSecond = _mm256_permute2f128_pd(c, a, 0x30);
+  theThird = _mm256_permute2f128_pd(b, c, 0x31);
+}
+inline void store3(double* p, Lane4 x, Lane4 y, Lane4 z)
+{
+  __m256d aFirst, aSecond, aThird;
+  regroup3(x, y, z, aFirst, aSecond, aThird);
+  _mm256_storeu_pd(p, aFirst);
+  _mm256_storeu_pd(p + 4, aSecond);
+  _mm256_storeu_pd(p + 8, aThird);
+}
+//! store3 past the caches; p is 32-byte aligned.
+inline void stream3(double* p, Lane4 x, Lane4 y, Lane4 z)
+{
+  __m256d aFirst, aSecond, aThird;
+  regroup3(x, y, z, aFirst, aSecond, aThird);
+  _mm256_stream_pd(p, aFirst);
+  _mm256_stream_pd(p + 4, aSecond);
+  _mm256_stream_pd(p + 8, aThird);
 }
 
 } // namespace

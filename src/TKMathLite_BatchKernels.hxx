@@ -15,6 +15,7 @@
 #include "Standard_Macro.hxx"
 
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -64,7 +65,11 @@ namespace
 struct Lane1
 {
   static const std::size_t kWidth = 1;
+  static const bool kCanStream = false; //!< no stores past the caches (stream3)
   double v;
+
+  //! theValue in every lane.
+  static Lane1 splat(const double theValue) { return Lane1{theValue}; }
 };
 inline Lane1 operator+(Lane1 a, Lane1 b) { return Lane1{a.v + b.v}; }
 inline Lane1 operator-(Lane1 a, Lane1 b) { return Lane1{a.v - b.v}; }
@@ -72,7 +77,6 @@ inline Lane1 operator*(Lane1 a, Lane1 b) { return Lane1{a.v * b.v}; }
 inline Lane1 operator/(Lane1 a, Lane1 b) { return Lane1{a.v / b.v}; }
 inline Lane1 negated(Lane1 a) { return Lane1{-a.v}; }
 inline Lane1 squareRoot(Lane1 a) { return Lane1{__builtin_sqrt(a.v)}; }
-inline Lane1 splat(Lane1*, double a) { return Lane1{a}; }
 inline void load3(const double* p, Lane1& x, Lane1& y, Lane1& z)
 {
   x.v = p[0];
@@ -91,7 +95,11 @@ inline void store3(double* p, Lane1 x, Lane1 y, Lane1 z)
 struct Lane2
 {
   static const std::size_t kWidth = 2;
+  static const bool kCanStream = false;
   __m128d v;
+
+  //! theValue in every lane.
+  static Lane2 splat(const double theValue) { return Lane2{_mm_set1_pd(theValue)}; }
 };
 inline Lane2 operator+(Lane2 a, Lane2 b) { return Lane2{_mm_add_pd(a.v, b.v)}; }
 inline Lane2 operator-(Lane2 a, Lane2 b) { return Lane2{_mm_sub_pd(a.v, b.v)}; }
@@ -99,7 +107,6 @@ inline Lane2 operator*(Lane2 a, Lane2 b) { return Lane2{_mm_mul_pd(a.v, b.v)}; }
 inline Lane2 operator/(Lane2 a, Lane2 b) { return Lane2{_mm_div_pd(a.v, b.v)}; }
 inline Lane2 negated(Lane2 a) { return Lane2{_mm_xor_pd(a.v, _mm_set1_pd(-0.0))}; }
 inline Lane2 squareRoot(Lane2 a) { return Lane2{_mm_sqrt_pd(a.v)}; }
-inline Lane2 splat(Lane2*, double a) { return Lane2{_mm_set1_pd(a)}; }
 // Rows (x0 y0 z0)(x1 y1 z1) are the pairs [x0 y0] [z0 x1] [y1 z1].
 inline void load3(const double* p, Lane2& x, Lane2& y, Lane2& z)
 {
@@ -118,11 +125,45 @@ inline void store3(double* p, Lane2 x, Lane2 y, Lane2 z)
 }
 #endif
 
-//! Applies theOp to every row of three of theIn, writing theOut: blocks of L's width, then one by one.
+//! Outputs of at least this many rows (8 MiB) are written past the caches where the lane type can (stream3): an
+//! array that large evicts what the caches hold anyway, and a streaming store does not first read the line it
+//! fills. Smaller outputs stay in the caches for whatever reads them next.
+const std::size_t kStreamRows = (std::size_t(8) << 20) / (3 * sizeof(double));
+
+//! theOp on the single row at theIn, written to theOut.
+template <class Op> inline void oneRow(const Op& theOp, const double* theIn, double* theOut)
+{
+  Lane1 x, y, z;
+  load3(theIn, x, y, z);
+  theOp(x, y, z);
+  store3(theOut, x, y, z);
+}
+
+//! Applies theOp to every row of three of theIn, writing theOut: blocks of L's width, then one by one. Each
+//! block (each row) is read before it is written, in increasing order.
 template <class L, class Op>
 inline void forEachRow(const Op& theOp, const double* theIn, double* theOut, const std::size_t theCount)
 {
   std::size_t anI = 0;
+  if constexpr (L::kCanStream)
+  {
+    if (theCount >= kStreamRows && reinterpret_cast<std::uintptr_t>(theOut) % sizeof(double) == 0)
+    {
+      // Rows one by one up to a 32-byte boundary of the output (at most three), then whole blocks of 96 bytes.
+      for (; reinterpret_cast<std::uintptr_t>(theOut + 3 * anI) % 32 != 0; ++anI)
+      {
+        oneRow(theOp, theIn + 3 * anI, theOut + 3 * anI);
+      }
+      for (; anI + L::kWidth <= theCount; anI += L::kWidth)
+      {
+        L x, y, z;
+        load3(theIn + 3 * anI, x, y, z);
+        theOp(x, y, z);
+        stream3(theOut + 3 * anI, x, y, z);
+      }
+      L::fence();
+    }
+  }
   for (; anI + L::kWidth <= theCount; anI += L::kWidth)
   {
     L x, y, z;
@@ -132,20 +173,16 @@ inline void forEachRow(const Op& theOp, const double* theIn, double* theOut, con
   }
   for (; anI < theCount; ++anI)
   {
-    Lane1 x, y, z;
-    load3(theIn + 3 * anI, x, y, z);
-    theOp(x, y, z);
-    store3(theOut + 3 * anI, x, y, z);
+    oneRow(theOp, theIn + 3 * anI, theOut + 3 * anI);
   }
 }
 
 //! The matrix product of gp_XYZ::Multiply(gp_Mat): each row of M against (x, y, z), left to right.
 template <class L> inline void multiplyMatrix(const double* theM, L& x, L& y, L& z)
 {
-  L* const aTag = nullptr;
-  const L aX = splat(aTag, theM[0]) * x + splat(aTag, theM[1]) * y + splat(aTag, theM[2]) * z;
-  const L aY = splat(aTag, theM[3]) * x + splat(aTag, theM[4]) * y + splat(aTag, theM[5]) * z;
-  z = splat(aTag, theM[6]) * x + splat(aTag, theM[7]) * y + splat(aTag, theM[8]) * z;
+  const L aX = L::splat(theM[0]) * x + L::splat(theM[1]) * y + L::splat(theM[2]) * z;
+  const L aY = L::splat(theM[3]) * x + L::splat(theM[4]) * y + L::splat(theM[5]) * z;
+  z = L::splat(theM[6]) * x + L::splat(theM[7]) * y + L::splat(theM[8]) * z;
   x = aX;
   y = aY;
 }
@@ -153,16 +190,15 @@ template <class L> inline void multiplyMatrix(const double* theM, L& x, L& y, L&
 //! (x, y, z) + theT, coordinate by coordinate (gp_XYZ::Add).
 template <class L> inline void shift(const double* theT, L& x, L& y, L& z)
 {
-  L* const aTag = nullptr;
-  x = x + splat(aTag, theT[0]);
-  y = y + splat(aTag, theT[1]);
-  z = z + splat(aTag, theT[2]);
+  x = x + L::splat(theT[0]);
+  y = y + L::splat(theT[1]);
+  z = z + L::splat(theT[2]);
 }
 
 //! (x, y, z) * theS (gp_XYZ::Multiply(Standard_Real)).
 template <class L> inline void scale(const double theS, L& x, L& y, L& z)
 {
-  const L aS = splat(static_cast<L*>(nullptr), theS);
+  const L aS = L::splat(theS);
   x = x * aS;
   y = y * aS;
   z = z * aS;
@@ -178,42 +214,46 @@ template <class L> inline void reverse(L& x, L& y, L& z)
 
 //! Runs one kind of work over theCount rows with lane type L.
 template <class L>
-inline void runRows(const RowWork theWork, const Affine& theA, const Rotation& theR, const double* theIn,
+inline void runRows(const RowWork theWork, const Affine& theAffine, const Rotation& theRotation, const double* theIn,
                     double* theOut, const std::size_t theCount)
 {
+  // Local copies: the output rows cannot alias them, so their numbers are loaded (and splatted) once, before
+  // the loop, not once per block after every store.
+  const Affine anA = theAffine;
+  const Rotation aR = theRotation;
   switch (theWork)
   {
   case RowWork::Translate:
-    forEachRow<L>([&theA](auto& x, auto& y, auto& z) { shift(theA.t, x, y, z); }, theIn, theOut, theCount);
+    forEachRow<L>([&anA](auto& x, auto& y, auto& z) { shift(anA.t, x, y, z); }, theIn, theOut, theCount);
     break;
   case RowWork::ScaleShift:
     forEachRow<L>(
-        [&theA](auto& x, auto& y, auto& z)
+        [&anA](auto& x, auto& y, auto& z)
         {
-          scale(theA.s, x, y, z);
-          shift(theA.t, x, y, z);
+          scale(anA.s, x, y, z);
+          shift(anA.t, x, y, z);
         },
         theIn, theOut, theCount);
     break;
   case RowWork::ReverseShift:
     forEachRow<L>(
-        [&theA](auto& x, auto& y, auto& z)
+        [&anA](auto& x, auto& y, auto& z)
         {
           reverse(x, y, z);
-          shift(theA.t, x, y, z);
+          shift(anA.t, x, y, z);
         },
         theIn, theOut, theCount);
     break;
   case RowWork::Affine:
     forEachRow<L>(
-        [&theA](auto& x, auto& y, auto& z)
+        [&anA](auto& x, auto& y, auto& z)
         {
-          multiplyMatrix(theA.m, x, y, z);
-          if (theA.scaled)
+          multiplyMatrix(anA.m, x, y, z);
+          if (anA.scaled)
           {
-            scale(theA.s, x, y, z);
+            scale(anA.s, x, y, z);
           }
-          shift(theA.t, x, y, z);
+          shift(anA.t, x, y, z);
         },
         theIn, theOut, theCount);
     break;
@@ -221,21 +261,21 @@ inline void runRows(const RowWork theWork, const Affine& theA, const Rotation& t
     forEachRow<L>([](auto& x, auto& y, auto& z) { reverse(x, y, z); }, theIn, theOut, theCount);
     break;
   case RowWork::Scale:
-    forEachRow<L>([&theA](auto& x, auto& y, auto& z) { scale(theA.s, x, y, z); }, theIn, theOut, theCount);
+    forEachRow<L>([&anA](auto& x, auto& y, auto& z) { scale(anA.s, x, y, z); }, theIn, theOut, theCount);
     break;
   case RowWork::Linear:
-    forEachRow<L>([&theA](auto& x, auto& y, auto& z) { multiplyMatrix(theA.m, x, y, z); }, theIn, theOut, theCount);
+    forEachRow<L>([&anA](auto& x, auto& y, auto& z) { multiplyMatrix(anA.m, x, y, z); }, theIn, theOut, theCount);
     break;
   case RowWork::Direction:
     forEachRow<L>(
-        [&theA](auto& x, auto& y, auto& z)
+        [&anA](auto& x, auto& y, auto& z)
         {
-          multiplyMatrix(theA.m, x, y, z);
+          multiplyMatrix(anA.m, x, y, z);
           const auto aLength = squareRoot(x * x + y * y + z * z);
           x = x / aLength;
           y = y / aLength;
           z = z / aLength;
-          if (theA.flipped)
+          if (anA.flipped)
           {
             reverse(x, y, z);
           }
@@ -244,14 +284,13 @@ inline void runRows(const RowWork theWork, const Affine& theA, const Rotation& t
     break;
   case RowWork::Rotate:
     forEachRow<L>(
-        [&theR](auto& x, auto& y, auto& z)
+        [&aR](auto& x, auto& y, auto& z)
         {
           using T = typename std::remove_reference<decltype(x)>::type;
-          T* const aTag = nullptr;
-          const T qx = splat(aTag, theR.x);
-          const T qy = splat(aTag, theR.y);
-          const T qz = splat(aTag, theR.z);
-          const T qw = splat(aTag, theR.w);
+          const T qx = T::splat(aR.x);
+          const T qy = T::splat(aR.y);
+          const T qz = T::splat(aR.z);
+          const T qw = T::splat(aR.w);
           // The pure quaternion (x, y, z, 0) times q, then q times that, vector part only.
           const T px = x * qw + z * qy - y * qz;
           const T py = y * qw + x * qz - z * qx;
@@ -260,7 +299,7 @@ inline void runRows(const RowWork theWork, const Affine& theA, const Rotation& t
           x = qw * px + qx * pw + qy * pz - qz * py;
           y = qw * py + qy * pw + qz * px - qx * pz;
           z = qw * pz + qz * pw + qx * py - qy * px;
-          scale(theR.k, x, y, z);
+          scale(aR.k, x, y, z);
         },
         theIn, theOut, theCount);
     break;

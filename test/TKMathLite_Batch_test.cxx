@@ -433,6 +433,66 @@ TEST_P(TKMathLite_Batch, TrsfProducts)
   }
 }
 
+// Arrays long enough (400 003 rows, 9.6 MB) for the kernels' streaming stores, with the output at every offset
+// of a double from a 32-byte boundary, in place, and overlapping behind the input: still every element's scalar
+// bits.
+TEST_P(TKMathLite_Batch, LongArrays)
+{
+  const std::size_t aCount = 400003;
+  const std::vector<gp_XYZ> aSamples = sampleCoords();
+  std::vector<double> anIn(3 * aCount);
+  for (std::size_t anI = 0; anI < aCount; ++anI)
+  {
+    // Ordinary values for most rows, and the samples (NaN, infinities, ...) at the start, middle and end.
+    const gp_XYZ aC = anI % 1000 < kLongest ? aSamples[anI % 1000]
+                                            : gp_XYZ(std::sin(0.1 * anI) * 100.0, 0.5 * anI, -1.0 / (1.0 + anI));
+    aC.Coord(anIn[3 * anI], anIn[3 * anI + 1], anIn[3 * anI + 2]);
+  }
+  const gp_Trsf aT = sampleTrsfs()[9]; // compound, with a scale factor
+  const gp_Quaternion aQ = sampleQuaternions()[1];
+  const auto aRows = [](const double* theData) { return reinterpret_cast<const double(*)[3]>(theData); };
+  std::vector<double> aBuffer(3 * aCount + 4);
+  for (std::size_t anOffset = 0; anOffset < 4; ++anOffset)
+  {
+    double* const anOut = aBuffer.data() + anOffset;
+    TKMathLite::TransformPoints(aT, aRows(anIn.data()), reinterpret_cast<double(*)[3]>(anOut), aCount);
+    for (std::size_t anI = 0; anI < aCount; ++anI)
+    {
+      const gp_Pnt anExpected = gp_Pnt(anIn[3 * anI], anIn[3 * anI + 1], anIn[3 * anI + 2]).Transformed(aT);
+      ASSERT_TRUE(sameCoords(anExpected.XYZ(), gp_XYZ(anOut[3 * anI], anOut[3 * anI + 1], anOut[3 * anI + 2]), anI))
+          << "output offset " << anOffset << " doubles";
+    }
+    TKMathLite::RotateVectors(aQ, aRows(anIn.data()), reinterpret_cast<double(*)[3]>(anOut), aCount);
+    for (std::size_t anI = 0; anI < aCount; ++anI)
+    {
+      const gp_Vec anExpected = aQ.Multiply(gp_Vec(anIn[3 * anI], anIn[3 * anI + 1], anIn[3 * anI + 2]));
+      ASSERT_TRUE(sameCoords(anExpected.XYZ(), gp_XYZ(anOut[3 * anI], anOut[3 * anI + 1], anOut[3 * anI + 2]), anI))
+          << "output offset " << anOffset << " doubles";
+    }
+  }
+  std::vector<gp_Pnt> aPoints(aCount);
+  for (std::size_t anI = 0; anI < aCount; ++anI)
+  {
+    aPoints[anI].SetCoord(anIn[3 * anI], anIn[3 * anI + 1], anIn[3 * anI + 2]);
+  }
+  TKMathLite::Transform(aT, aPoints.data(), aCount);
+  for (std::size_t anI = 0; anI < aCount; ++anI)
+  {
+    const gp_Pnt anExpected = gp_Pnt(anIn[3 * anI], anIn[3 * anI + 1], anIn[3 * anI + 2]).Transformed(aT);
+    ASSERT_TRUE(sameCoords(anExpected.XYZ(), aPoints[anI].XYZ(), anI)) << "in place";
+  }
+  // The output one row and one double behind the input, in the same buffer.
+  std::vector<double> aShared(3 * aCount + 4);
+  std::copy(anIn.begin(), anIn.end(), aShared.begin() + 4);
+  TKMathLite::TransformPoints(aT, aRows(aShared.data() + 4), reinterpret_cast<double(*)[3]>(aShared.data()), aCount);
+  for (std::size_t anI = 0; anI < aCount; ++anI)
+  {
+    const gp_Pnt anExpected = gp_Pnt(anIn[3 * anI], anIn[3 * anI + 1], anIn[3 * anI + 2]).Transformed(aT);
+    ASSERT_TRUE(sameCoords(anExpected.XYZ(), gp_XYZ(aShared[3 * anI], aShared[3 * anI + 1], aShared[3 * anI + 2]), anI))
+        << "output behind the input";
+  }
+}
+
 TEST_P(TKMathLite_Batch, EmptyAndNullArrays)
 {
   const gp_Trsf aT = sampleTrsfs()[1];
