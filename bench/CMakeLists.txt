@@ -50,3 +50,4 @@ tkmathlite_user_code(tkml_bench)
 add_test(NAME bench.covers_out_of_line_members
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/covers_out_of_line.py $<TARGET_FILE:tkml_bench>
           $<TARGET_FILE:TKMath>)
+add_subdirectory(batch)

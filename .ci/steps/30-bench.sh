@@ -40,4 +40,10 @@ for line in open(os.path.join(results, "builds.tsv")):
         sys.exit(f"{name}: {len(members)} members ({eigen} with Eigen), {len(runs)} benchmark runs, {expected} expected")
     print(f"{name}: {len(members)} members, {eigen} with Eigen, {len(runs)} benchmark runs, instructions counted")
 PY
+# The batch benchmark runs every case once (report.py fails when one is missing); its figures are bench/batch/run.sh's.
+cmake --build "$build" -j2 --target tkml_bench_batch >/dev/null
+"$build/bench/batch/tkml_bench_batch" --benchmark_min_time=0.0001 --benchmark_out_format=json \
+  --benchmark_out="$work/batch.json" >/dev/null
+python3 bench/batch/report.py "$work/batch.json" >/dev/null
+
 echo "benchmarks: four user builds in $(( $(date +%s) - start )) s"
