@@ -4,8 +4,6 @@
 #ifndef TKMathLite_TKMathLite_SimilarityProducts_hxx
 #define TKMathLite_TKMathLite_SimilarityProducts_hxx
 
-#include <cstring>
-
 #include "Standard_Macro.hxx"
 #include "Standard_TypeDef.hxx"
 #include "gp_Mat.hxx"
@@ -152,18 +150,10 @@ TKMATHLITE_ALWAYS_INLINE gp_XYZ matrixTimes(const Standard_Real theMatrix[3][3],
                 theMatrix[2][0] * aX + theMatrix[2][1] * aY + theMatrix[2][2] * aZ);
 }
 
-//! The nine entries of a matrix as a value, for a copy taken before the matrix is overwritten.
-struct MatrixEntries
+//! The entries of theMatrix (gp_Mat is standard-layout, its one member the 3 x 3 array).
+TKMATHLITE_ALWAYS_INLINE const Standard_Real (&entriesOf(const gp_Mat& theMatrix))[3][3]
 {
-  Standard_Real v[3][3];
-};
-
-//! A copy of theEntries.
-TKMATHLITE_ALWAYS_INLINE MatrixEntries copyOf(const Standard_Real (&theEntries)[3][3])
-{
-  MatrixEntries aCopy;
-  std::memcpy(aCopy.v, theEntries, sizeof(aCopy.v));
-  return aCopy;
+  return *reinterpret_cast<const Standard_Real(*)[3][3]>(&theMatrix);
 }
 
 //! The fields of a similarity that a product writes: its form, scale factor, matrix (as the gp_Mat and as its
@@ -337,7 +327,7 @@ TKMATHLITE_ALWAYS_INLINE void preMultiplySimilarity(const Similarity& theMine, c
   // theTheirs's fields are read where they are used: when it is theMine (theTheirsIsMine), later steps see the
   // updated values. The new translation is built in a local and stored once; aTheirLocAfter is theTheirs's
   // translation as read once theMine's has become theNewLoc. The form is written last, as in
-  // multiplySimilarity. theMine's matrix, the right factor, is read through a copy (aMyEntries): see
+  // multiplySimilarity. theMine's matrix, the right factor, is read through a copy (aMyMatrix): see
   // multiplyEntries.
   const auto aTheirLocAfter = [&theTheirs, theTheirsIsMine](const gp_XYZ& theNewLoc) -> gp_XYZ
   { return theTheirsIsMine ? theNewLoc : theTheirs.Loc; };
@@ -357,11 +347,11 @@ TKMATHLITE_ALWAYS_INLINE void preMultiplySimilarity(const Similarity& theMine, c
   }
   case kRotationRotation:
   {
-    const MatrixEntries aMyEntries = copyOf(theMine.Entries);
+    const gp_Mat aMyMatrix = theMine.Matrix;
     gp_XYZ aLoc = matrixTimes(theTheirs.Entries, theMine.Loc);
     aLoc.Add(aTheirLocAfter(aLoc));
     theMine.Loc = aLoc;
-    multiplyEntries(theTheirs.Entries, aMyEntries.v, theMine.Entries);
+    multiplyEntries(theTheirs.Entries, entriesOf(aMyMatrix), theMine.Entries);
     break;
   }
   case kTranslationTranslation:
@@ -389,11 +379,11 @@ TKMATHLITE_ALWAYS_INLINE void preMultiplySimilarity(const Similarity& theMine, c
   }
   case kAx1MirrorAx1Mirror:
   {
-    const MatrixEntries aMyEntries = copyOf(theMine.Entries);
+    const gp_Mat aMyMatrix = theMine.Matrix;
     gp_XYZ aLoc = matrixTimes(theTheirs.Entries, theMine.Loc);
     aLoc.Add(aTheirLocAfter(aLoc));
     theMine.Loc = aLoc;
-    multiplyEntries(theTheirs.Entries, aMyEntries.v, theMine.Entries);
+    multiplyEntries(theTheirs.Entries, entriesOf(aMyMatrix), theMine.Entries);
     theMine.Form = gp_Rotation;
     break;
   }
@@ -469,7 +459,7 @@ TKMATHLITE_ALWAYS_INLINE void preMultiplySimilarity(const Similarity& theMine, c
   }
   case kGeneral:
   {
-    const MatrixEntries aMyEntries = copyOf(theMine.Entries);
+    const gp_Mat aMyMatrix = theMine.Matrix;
     gp_XYZ aLoc = matrixTimes(theTheirs.Entries, theMine.Loc);
     if (theTheirs.Scale != 1.0)
     {
@@ -478,7 +468,7 @@ TKMATHLITE_ALWAYS_INLINE void preMultiplySimilarity(const Similarity& theMine, c
     }
     aLoc.Add(aTheirLocAfter(aLoc));
     theMine.Loc = aLoc;
-    multiplyEntries(theTheirs.Entries, aMyEntries.v, theMine.Entries);
+    multiplyEntries(theTheirs.Entries, entriesOf(aMyMatrix), theMine.Entries);
     theMine.Form = gp_CompoundTrsf;
     break;
   }
