@@ -24,7 +24,7 @@ done
 mkdir -p "$out"
 if [ -z "$build" ]; then
   build="$out/build"
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$out/configure.log" 2>&1
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTKMATHLITE_BUILD_BENCH=ON > "$out/configure.log" 2>&1
 fi
 cmake --build "$build" -j2 --target tkml_bench_batch > "$out/build.log" 2>&1 \
   || { tail -30 "$out/build.log" >&2; exit 1; }

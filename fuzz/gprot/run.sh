@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing runs of tkml_fuzz_gprot on ONE core: run.sh SECONDS [extra libFuzzer flags]
+# Fuzzing runs of tkml_fuzz_gprot on one core (N cores with -fork=N): run.sh SECONDS [extra libFuzzer flags]
 #   TKML_FUZZ_GPROT_BIN   the target (default: build-fuzz/fuzz/gprot/tkml_fuzz_gprot of this tree)
 #   TKML_FUZZ_GPROT_WORK  working directory: the growing corpus and any crash-* file (default: /tmp/tkml-fuzz-gprot)
 # Starts from the committed seed corpus (left untouched), prints executions and their rate at the end, and exits
@@ -14,7 +14,7 @@ work="${TKML_FUZZ_GPROT_WORK:-/tmp/tkml-fuzz-gprot}"
 mkdir -p "$work/corpus"
 cp -n "$here"/corpus/* "$work/corpus/" 2>/dev/null || true
 log="$work/run-$(date +%Y%m%d-%H%M%S).log"
-echo "tkml_fuzz_gprot for ${seconds}s on one core, corpus $work/corpus, log $log"
+echo "tkml_fuzz_gprot for ${seconds}s ($*), corpus $work/corpus, log $log"
 status=0
 # No allocation stacks in ASan's bookkeeping (a sixth of the time per execution goes to recording them); replay a
 # crash-* file with ASAN_OPTIONS= to see them in a report.
