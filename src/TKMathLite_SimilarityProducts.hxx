@@ -322,7 +322,7 @@ TKMATHLITE_ALWAYS_INLINE void multiplySimilarity(const Similarity& theMine, cons
 //! theMine becomes theTheirs * theMine (theMine applied first), as gp_Trsf::PreMultiply defines it;
 //! theTheirsIsMine tells that the two are one object.
 TKMATHLITE_ALWAYS_INLINE void preMultiplySimilarity(const Similarity& theMine, const ConstSimilarity& theTheirs,
-                                                   const bool theTheirsIsMine)
+                                                    const bool theTheirsIsMine)
 {
   // theTheirs's fields are read where they are used: when it is theMine (theTheirsIsMine), later steps see the
   // updated values. The new translation is built in a local and stored once; aTheirLocAfter is theTheirs's

@@ -145,28 +145,32 @@ void pointsBatch(benchmark::State& theState, const std::size_t theCount, const T
 {
   Arrays<gp_Pnt>& anArrays = points(theCount);
   const gp_Trsf aTrsf = placement();
-  withIsa(theState, theIsa, [&] {
-    for (auto _ : theState)
-    {
-      TKMathLite::Transform(aTrsf, anArrays.in.data(), anArrays.out.data(), theCount);
-      benchmark::ClobberMemory();
-    }
-    countPoints(theState, theCount);
-  });
+  withIsa(theState, theIsa,
+          [&]
+          {
+            for (auto _ : theState)
+            {
+              TKMathLite::Transform(aTrsf, anArrays.in.data(), anArrays.out.data(), theCount);
+              benchmark::ClobberMemory();
+            }
+            countPoints(theState, theCount);
+          });
 }
 
 void vectorsBatch(benchmark::State& theState, const std::size_t theCount, const TKMathLite::BatchIsa theIsa)
 {
   Arrays<gp_Vec>& anArrays = vectors(theCount);
   const gp_Quaternion aQuat = rotation();
-  withIsa(theState, theIsa, [&] {
-    for (auto _ : theState)
-    {
-      TKMathLite::Rotate(aQuat, anArrays.in.data(), anArrays.out.data(), theCount);
-      benchmark::ClobberMemory();
-    }
-    countPoints(theState, theCount);
-  });
+  withIsa(theState, theIsa,
+          [&]
+          {
+            for (auto _ : theState)
+            {
+              TKMathLite::Rotate(aQuat, anArrays.in.data(), anArrays.out.data(), theCount);
+              benchmark::ClobberMemory();
+            }
+            countPoints(theState, theCount);
+          });
 }
 #endif
 
@@ -191,8 +195,8 @@ int registerCases()
     {
       benchmark::RegisterBenchmark(("trsf_points/" + std::string(anIsa.name) + aSuffix).c_str(), pointsBatch, aCount,
                                    anIsa.isa);
-      benchmark::RegisterBenchmark(("quat_vectors/" + std::string(anIsa.name) + aSuffix).c_str(), vectorsBatch,
-                                   aCount, anIsa.isa);
+      benchmark::RegisterBenchmark(("quat_vectors/" + std::string(anIsa.name) + aSuffix).c_str(), vectorsBatch, aCount,
+                                   anIsa.isa);
     }
 #endif
   }
