@@ -12,7 +12,7 @@ CMP_SIDE_BEGIN
 
 //! A non-empty array with every item set (bounds redrawn until they are valid). Every case that takes an
 //! Iterator or begin()/end() of an array uses it: on the empty array OCCT binds a reference to its null data.
-static std::unique_ptr<TColStd_Array1OfReal> nonEmptyArray(cmp::In& in, double* theBuffer)
+CMP_BUILDER static std::unique_ptr<TColStd_Array1OfReal> nonEmptyArray(cmp::In& in, double* theBuffer)
 {
   int aLower = 0, anUpper = 0;
   do
@@ -150,8 +150,8 @@ CMP_CASE_N(NCollection_Array1, "IsAllocated() const", storage, 300)
 
 //! A target for an assignment from theSource: theSource itself, or an array of the same length mostly, of another
 //! length sometimes (only shorter sources with the length check compiled out: OCCT would write past the target).
-static std::unique_ptr<TColStd_Array1OfReal> assignTarget(cmp::In& in, const TColStd_Array1OfReal& theSource,
-                                                          double* theBuffer)
+CMP_BUILDER static std::unique_ptr<TColStd_Array1OfReal>
+assignTarget(cmp::In& in, const TColStd_Array1OfReal& theSource, double* theBuffer)
 {
   for (int i = 0; i < kArrayBufferSize; ++i)
   {

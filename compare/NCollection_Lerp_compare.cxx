@@ -12,7 +12,7 @@
 CMP_SIDE_BEGIN
 
 //! Interpolation parameters: 0 and 1 exactly, inside, just outside, far outside [0, 1], NaN and infinities.
-static double lerpT(cmp::In& in)
+CMP_BUILDER static double lerpT(cmp::In& in)
 {
   static const double kParams[] = {0.0, 1.0, -0.0, 0.5, 1.0 + DBL_EPSILON, -DBL_EPSILON, 2.0, -1.0, 1e300};
   switch (in.pick(4))
@@ -26,10 +26,10 @@ static double lerpT(cmp::In& in)
   }
 }
 
-static void lerpValue(cmp::In& in, double& theValue) { theValue = in.real(); }
-static void lerpValue(cmp::In& in, float& theValue) { theValue = static_cast<float>(in.real()); }
-static void lerpValue(cmp::In& in, gp_XYZ& theValue) { theValue = xyz(in); }
-static void lerpValue(cmp::In& in, gp_Vec& theValue) { theValue = vec(in); }
+CMP_BUILDER static void lerpValue(cmp::In& in, double& theValue) { theValue = in.real(); }
+CMP_BUILDER static void lerpValue(cmp::In& in, float& theValue) { theValue = static_cast<float>(in.real()); }
+CMP_BUILDER static void lerpValue(cmp::In& in, gp_XYZ& theValue) { theValue = xyz(in); }
+CMP_BUILDER static void lerpValue(cmp::In& in, gp_Vec& theValue) { theValue = vec(in); }
 static void emitValue(cmp::Out& out, double theValue) { out.put(theValue); }
 static void emitValue(cmp::Out& out, float theValue) { out.put(static_cast<double>(theValue)); }
 static void emitValue(cmp::Out& out, const gp_XYZ& theValue) { emit(out, theValue); }

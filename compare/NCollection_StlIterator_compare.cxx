@@ -11,7 +11,7 @@ typedef TColStd_Array1OfReal::iterator ArrayIterator;
 typedef TColStd_Array1OfReal::const_iterator ArrayConstIterator;
 
 //! A non-empty array with every item set.
-static std::unique_ptr<TColStd_Array1OfReal> iteratedArray(cmp::In& in, double* theBuffer)
+CMP_BUILDER static std::unique_ptr<TColStd_Array1OfReal> iteratedArray(cmp::In& in, double* theBuffer)
 {
   int aLower = 0, anUpper = 0;
   do
@@ -32,7 +32,10 @@ static std::unique_ptr<TColStd_Array1OfReal> iteratedArray(cmp::In& in, double* 
 }
 
 //! An offset from begin() to a position in [begin(), end()].
-static int position(cmp::In& in, const TColStd_Array1OfReal& theArray) { return in.pick(theArray.Length() + 1); }
+CMP_BUILDER static int position(cmp::In& in, const TColStd_Array1OfReal& theArray)
+{
+  return in.pick(theArray.Length() + 1);
+}
 
 //! Where theIterator stands: its offset from theArray's begin() and, before end(), the item there.
 template <typename TheIterator>

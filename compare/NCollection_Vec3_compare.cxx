@@ -128,7 +128,7 @@ CMP_CASE_FD(NCollection_Vec3, "Cross(NCollection_Vec3, NCollection_Vec3)", kNCol
 }
 
 //! Interpolation parameters: 0, 1, inside, outside [0, 1], NaN and infinities.
-template <typename T> static T lerpParameter(cmp::In& in)
+template <typename T> CMP_BUILDER static T lerpParameter(cmp::In& in)
 {
   static const double kParams[] = {0.0, 1.0, 0.5, -0.0, 2.0, -1.0, 1e-30, 1.0 - 1e-7};
   switch (in.pick(4))

@@ -8,7 +8,7 @@
 CMP_SIDE_BEGIN
 
 //! A value for the tests of infinity: draws of the family, and values at and beside 1e100.
-static double infinityProbe(cmp::In& in)
+CMP_BUILDER static double infinityProbe(cmp::In& in)
 {
   switch (in.pick(6))
   {

@@ -10,7 +10,7 @@
 CMP_SIDE_BEGIN
 
 //! A pointer value: null, the address of a local, of a heap block, or any bit pattern.
-static void* anyAddress(cmp::In& in, void* theLocal)
+CMP_BUILDER static void* anyAddress(cmp::In& in, void* theLocal)
 {
   static const std::uint64_t kPatterns[] = {0x1ULL,
                                             0x80000000ULL,
@@ -34,7 +34,7 @@ static void* anyAddress(cmp::In& in, void* theLocal)
 }
 
 //! Bounds: positive mostly; negative ones, whose remainder C defines too (0 traps on both sides).
-static int addressHashBound(cmp::In& in)
+CMP_BUILDER static int addressHashBound(cmp::In& in)
 {
   static const int kBounds[] = {1, 2, 7, 100, 1000003, INT_MAX, -1, -7};
   return in.pick(3) == 0 ? kBounds[in.pick(8)] : 1 + in.pick(INT_MAX - 1);

@@ -25,7 +25,7 @@ CMP_SIDE_BEGIN
 
 //! A text to read a number from: numbers in every notation, with spaces, signs, junk after them, and
 //! texts that hold no number at all.
-static std::string numberText(cmp::In& in)
+CMP_BUILDER static std::string numberText(cmp::In& in)
 {
   static const char* const kFixed[] = {"",
                                        " ",
@@ -174,7 +174,7 @@ CMP_CASE(Standard_CString, "Atof(char*)", locales)
 
 //! A string of random bytes: lowercase text, any non-zero bytes (those above 127 too, negative as char), or any
 //! bytes with zeros inside; mostly short, sometimes a few thousand long.
-static std::string anyString(cmp::In& in)
+CMP_BUILDER static std::string anyString(cmp::In& in)
 {
   const int aLength = in.pick(20) == 0 ? in.pick(5000) : in.pick(40);
   const int aKind = in.pick(3);
@@ -189,7 +189,7 @@ static std::string anyString(cmp::In& in)
 
 //! Bounds for the bounded hashes: positive mostly (1, 2, a prime, INT_MAX, random), and negative ones, whose
 //! remainder C defines too. 0 is left out: a division by zero traps on both sides.
-static int stringHashBound(cmp::In& in)
+CMP_BUILDER static int stringHashBound(cmp::In& in)
 {
   static const int kBounds[] = {1, 2, 7, 100, 1000003, INT_MAX, -1, -7, -100000};
   return in.pick(3) == 0 ? kBounds[in.pick(9)] : 1 + in.pick(INT_MAX - 1);
@@ -275,7 +275,7 @@ struct PrintCall
   const wchar_t* wide;
 };
 
-static PrintCall printCall(cmp::In& in)
+CMP_BUILDER static PrintCall printCall(cmp::In& in)
 {
   static const char* const kDoubleFormats[] = {"%g",    "%.17g",   "%f",       "%.3f", "%e",    "%a",
                                                "%'.2f", "%10.4f|", "%-12.5e|", "%+g",  "% .0f", "%#g",

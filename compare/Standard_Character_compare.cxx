@@ -59,7 +59,7 @@ private:
 };
 
 //! The byte of this case, as a char.
-static Standard_Character caseByte(const cmp::In& in)
+CMP_BUILDER static Standard_Character caseByte(const cmp::In& in)
 {
   return static_cast<Standard_Character>(static_cast<unsigned char>(in.caseIndex() % 256));
 }

@@ -14,7 +14,7 @@
 
 CMP_SIDE_BEGIN
 
-static const char* dimensionMessage(cmp::In& in)
+CMP_BUILDER static const char* dimensionMessage(cmp::In& in)
 {
   static const char* const kMessages[] = {nullptr, "", "gp_Torus::theCoefficients(): Dimension mismatch", "a\nb"};
   return kMessages[in.pick(4)];

@@ -26,7 +26,7 @@
 CMP_SIDE_BEGIN
 
 //! Messages: none (a null pointer), empty, short, with punctuation and line breaks, long.
-static const char* failureMessage(cmp::In& in)
+CMP_BUILDER static const char* failureMessage(cmp::In& in)
 {
   static const char* const kMessages[] = {nullptr,
                                           "",

@@ -10,14 +10,14 @@
 CMP_SIDE_BEGIN
 
 //! A positive upper bound for the integer HashCode overloads (a zero bound is a division trap).
-static int positiveBound(cmp::In& in)
+CMP_BUILDER static int positiveBound(cmp::In& in)
 {
   static const int kBounds[] = {1, 2, 7, 100, 1000003, INT_MAX};
   return in.pick(2) == 0 ? kBounds[in.pick(6)] : 1 + in.pick(INT_MAX - 1);
 }
 
 //! Any int: small ones, the extremes, and random 32-bit patterns.
-static int anyInt(cmp::In& in)
+CMP_BUILDER static int anyInt(cmp::In& in)
 {
   static const int kValues[] = {0, 1, -1, 2, -2, 3, -3, INT_MAX, INT_MIN, INT_MIN + 1, 46340, 46341, -46341};
   switch (in.pick(3))

@@ -13,7 +13,7 @@
 CMP_SIDE_BEGIN
 
 //! Messages: none (a null pointer), empty, short, with line breaks, and around the 1023 characters kept.
-static std::string oomMessage(cmp::In& in, bool& isNull)
+CMP_BUILDER static std::string oomMessage(cmp::In& in, bool& isNull)
 {
   static const size_t kLengths[] = {1022, 1023, 1024, 1025, 3000};
   isNull = false;

@@ -27,7 +27,7 @@ static double stepped(double theValue, int theSteps)
 }
 
 //! A value a few doubles from theCentre (either sign of theCentre), or a draw of the case family.
-static double around(cmp::In& in, const double theCentre)
+CMP_BUILDER static double around(cmp::In& in, const double theCentre)
 {
   if (in.pick(3) == 0)
   {
@@ -38,7 +38,7 @@ static double around(cmp::In& in, const double theCentre)
 }
 
 //! Arguments for the arc functions: inside (-1, 1), at +-1 and a few ulps around, far outside.
-static double arcArgument(cmp::In& in)
+CMP_BUILDER static double arcArgument(cmp::In& in)
 {
   switch (in.pick(4))
   {
@@ -52,7 +52,7 @@ static double arcArgument(cmp::In& in)
 }
 
 //! Arguments for Sinh/Cosh: ordinary, around the overflow point, and the family's draws.
-static double hyperbolicArgument(cmp::In& in)
+CMP_BUILDER static double hyperbolicArgument(cmp::In& in)
 {
   static const double kLimit = 710.475860073944; // the largest |x| OCCT accepts
   switch (in.pick(5))
@@ -70,7 +70,7 @@ static double hyperbolicArgument(cmp::In& in)
 }
 
 //! Arguments for Log/Sqrt: around 0 (denormals, both zeros), around 1, and the family's draws.
-static double nearZeroArgument(cmp::In& in)
+CMP_BUILDER static double nearZeroArgument(cmp::In& in)
 {
   switch (in.pick(4))
   {
@@ -86,7 +86,7 @@ static double nearZeroArgument(cmp::In& in)
 }
 
 //! Upper bounds for HashCode: positive mostly, also 1, 0, negatives, INT_MIN and INT_MAX.
-static int upperBound(cmp::In& in)
+CMP_BUILDER static int upperBound(cmp::In& in)
 {
   static const int kBounds[] = {1, 2, 7, 100, 1000003, INT_MAX, 0, -1, -100, INT_MIN};
   if (in.pick(3) == 0)
@@ -97,7 +97,7 @@ static int upperBound(cmp::In& in)
 }
 
 //! Any int: small ones, the extremes, and random 32-bit patterns.
-static int anyInt(cmp::In& in)
+CMP_BUILDER static int anyInt(cmp::In& in)
 {
   static const int kValues[] = {0, 1, -1, 2, -2, 3, -3, INT_MAX, INT_MIN, INT_MIN + 1, 46340, 46341, -46341};
   switch (in.pick(3))
@@ -112,7 +112,7 @@ static int anyInt(cmp::In& in)
 }
 
 //! A double with random bits: every sign, exponent and NaN payload.
-static double anyBits(cmp::In& in)
+CMP_BUILDER static double anyBits(cmp::In& in)
 {
   const std::uint64_t aBits = in.next();
   double aValue = 0.0;
@@ -278,7 +278,7 @@ CMP_CASE_N(Standard_Real, "Epsilon(Standard_Real)", random, 4000)
 }
 
 //! Values for the rounding helpers: halves, a hair beside them, the int limits, huge and special.
-static double roundingArgument(cmp::In& in)
+CMP_BUILDER static double roundingArgument(cmp::In& in)
 {
   static const double kValues[] = {0.5,
                                    -0.5,

@@ -9,7 +9,7 @@
 CMP_SIDE_BEGIN
 
 //! Any size: small ones, the extremes, powers of two and random 64-bit patterns.
-static Standard_Size anySize(cmp::In& in)
+CMP_BUILDER static Standard_Size anySize(cmp::In& in)
 {
   static const Standard_Size kValues[] = {
       0,       1, 2, 3, 0x7FFFFFFF, 0x80000000, 0xFFFFFFFF, 0x100000000, SIZE_MAX / 2, SIZE_MAX / 2 + 1, SIZE_MAX - 1,

@@ -18,7 +18,7 @@
 CMP_SIDE_BEGIN
 
 //! Sizes to ask for: none, tiny, odd, page-sized and a megabyte.
-static Standard_Size blockSize(cmp::In& in)
+CMP_BUILDER static Standard_Size blockSize(cmp::In& in)
 {
   static const Standard_Size kSizes[] = {0, 1, 2, 3, 4, 5, 8, 17, 100, 4096, 4097, 65536, 1 << 20};
   return kSizes[in.pick(sizeof(kSizes) / sizeof(kSizes[0]))];
@@ -26,7 +26,7 @@ static Standard_Size blockSize(cmp::In& in)
 
 //! Sizes no allocator can give (beyond the address space, or wrapping to a tiny block when rounded up to 4),
 //! or a size of blockSize.
-static Standard_Size hugeSize(cmp::In& in)
+CMP_BUILDER static Standard_Size hugeSize(cmp::In& in)
 {
   static const Standard_Size kSizes[] = {SIZE_MAX,
                                          SIZE_MAX - 1,
@@ -202,7 +202,7 @@ CMP_CASE_N(Standard, "Reallocate(Standard_Address, Standard_Size)", huge, 200)
 
 //! Alignments: every power of two up to a megabyte, 0, and values that are not a power of two times the size
 //! of a pointer (3, 6, 12, 24, 48, 96, SIZE_MAX).
-static Standard_Size alignment(cmp::In& in)
+CMP_BUILDER static Standard_Size alignment(cmp::In& in)
 {
   static const Standard_Size kOdd[] = {0, 3, 6, 12, 24, 48, 96, SIZE_MAX};
   if (in.pick(3) == 0)

@@ -28,7 +28,7 @@ namespace
 const int kMostElements = 13;
 
 //! The number of elements of this call, then the instruction set the clone's side runs it with.
-std::size_t drawCount(cmp::In& in)
+CMP_BUILDER std::size_t drawCount(cmp::In& in)
 {
   const std::size_t aCount = static_cast<std::size_t>(in.pick(kMostElements + 1));
   const int anIsa = in.pick(3);
@@ -57,7 +57,7 @@ void emitRows(cmp::Out& out, const double (*theRows)[3], const std::size_t theCo
 }
 
 //! Rows of three from the harness's reals (NaN, infinities, signed zeros, denormals and huge values included).
-void drawRows(cmp::In& in, double (*theRows)[3], const std::size_t theCount)
+CMP_BUILDER void drawRows(cmp::In& in, double (*theRows)[3], const std::size_t theCount)
 {
   for (std::size_t anI = 0; anI < theCount; ++anI)
   {

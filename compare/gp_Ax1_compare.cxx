@@ -14,7 +14,7 @@ CMP_SIDE_BEGIN
 
 //! A second axis built to be coaxial with theA, or nearly: its location slides along theA's line
 //! (sometimes off it by a hair), its direction is theA's, reversed, or tilted by a hair.
-static gp_Ax1 nearlyCoaxial(cmp::In& in, const gp_Ax1& theA)
+CMP_BUILDER static gp_Ax1 nearlyCoaxial(cmp::In& in, const gp_Ax1& theA)
 {
   const gp_Pnt& aP = theA.Location();
   const gp_Dir& aN = theA.Direction();

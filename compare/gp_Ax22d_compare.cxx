@@ -15,7 +15,7 @@ CMP_SIDE_BEGIN
 
 //! A frame whose directions are not exactly normal or unit any more (after a mirror in a line and a general
 //! transformation), or not even of the sense the setters assume: the members take them as they are.
-static gp_Ax22d anyAx22d(cmp::In& in)
+CMP_BUILDER static gp_Ax22d anyAx22d(cmp::In& in)
 {
   gp_Ax22d aFrame = ax22d(in);
   switch (in.pick(6))

@@ -16,7 +16,7 @@ CMP_SIDE_BEGIN
 
 //! A second axis related to theA: the same line (either sense, another point on it), parallel lines, normal
 //! ones, one through the same point, a hair off, or an independent one.
-static gp_Ax2d relatedAx2d(cmp::In& in, const gp_Ax2d& theA)
+CMP_BUILDER static gp_Ax2d relatedAx2d(cmp::In& in, const gp_Ax2d& theA)
 {
   const gp_Pnt2d& aP = theA.Location();
   const gp_Dir2d& aD = theA.Direction();
@@ -44,7 +44,7 @@ static gp_Ax2d relatedAx2d(cmp::In& in, const gp_Ax2d& theA)
 }
 
 //! A tolerance: zero, small, ordinary, negative, special.
-static double tolerance(cmp::In& in)
+CMP_BUILDER static double tolerance(cmp::In& in)
 {
   static const double kTable[] = {0.0, 1e-12, 1e-9, 1e-7, M_PI, -1e-9};
   if (in.pick(2) == 0)

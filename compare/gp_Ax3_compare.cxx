@@ -14,7 +14,7 @@
 CMP_SIDE_BEGIN
 
 //! A frame of either handedness, sometimes with only X or Y reversed.
-static gp_Ax3 frame(cmp::In& in)
+CMP_BUILDER static gp_Ax3 frame(cmp::In& in)
 {
   gp_Ax3 aF = ax3(in);
   switch (in.pick(6))

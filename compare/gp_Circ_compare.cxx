@@ -13,7 +13,7 @@
 CMP_SIDE_BEGIN
 
 //! A point on theC (or a hair off it), its centre, a point on its axis, or anywhere.
-static gp_Pnt pointNearCircle(cmp::In& in, const gp_Circ& theC)
+CMP_BUILDER static gp_Pnt pointNearCircle(cmp::In& in, const gp_Circ& theC)
 {
   const gp_Ax2& aF = theC.Position();
   const gp_Pnt& aO = aF.Location();

@@ -14,7 +14,7 @@
 CMP_SIDE_BEGIN
 
 //! An angular tolerance: zero, small, pi/2, pi, negative, special draws.
-static double angularTol(cmp::In& in)
+CMP_BUILDER static double angularTol(cmp::In& in)
 {
   static const double kTable[] = {0.0, 1e-12, 1e-9, M_PI_2, M_PI, -1e-9};
   if (in.pick(2) == 0)
@@ -26,7 +26,7 @@ static double angularTol(cmp::In& in)
 
 //! A pair for the normalising constructors and setters: a draw, null (either sign of zero), tiny ones whose
 //! squares underflow, huge ones whose squares overflow.
-static gp_XY pairOrNull(cmp::In& in)
+CMP_BUILDER static gp_XY pairOrNull(cmp::In& in)
 {
   switch (in.pick(8))
   {
@@ -44,7 +44,7 @@ static gp_XY pairOrNull(cmp::In& in)
 
 //! A direction that is not unit any more: the results of Mirror and Transform are stored as they are, and a
 //! transformation to NaN leaves NaN; the other members take them as they are.
-static gp_Dir2d anyDir2d(cmp::In& in)
+CMP_BUILDER static gp_Dir2d anyDir2d(cmp::In& in)
 {
   gp_Dir2d aD = dir2d(in);
   switch (in.pick(6))

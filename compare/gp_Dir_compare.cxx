@@ -14,7 +14,7 @@ const double kSwitchCos = 0.70710678118655;
 
 //! A second direction related to theD: equal, opposite, a hair away, at the acos/asin switch,
 //! orthogonal, or independent, so that every branch of the angle computation is taken.
-gp_Dir relatedDir(cmp::In& in, const gp_Dir& theD)
+CMP_BUILDER gp_Dir relatedDir(cmp::In& in, const gp_Dir& theD)
 {
   switch (in.pick(8))
   {
@@ -53,7 +53,7 @@ gp_Dir relatedDir(cmp::In& in, const gp_Dir& theD)
 }
 
 //! The direction to compare against: (1, 0, 0) when the related one was built near the switch.
-gp_Dir baseDir(cmp::In& in)
+CMP_BUILDER gp_Dir baseDir(cmp::In& in)
 {
   if (in.pick(4) == 0)
   {
@@ -63,7 +63,7 @@ gp_Dir baseDir(cmp::In& in)
 }
 
 //! A direction holding the raw triple read from a record, not normalised (may be null or special).
-gp_Dir rawDir(cmp::In& in)
+CMP_BUILDER gp_Dir rawDir(cmp::In& in)
 {
   const double aX = in.real(), aY = in.real(), aZ = in.real();
   std::stringstream aText;
@@ -153,6 +153,15 @@ CMP_CASE(gp_Dir, "SetXYZ(gp_XYZ)", random)
 CMP_CASE(gp_Dir, "Coord(Standard_Integer) const", indices)
 {
   const gp_Dir aD = dir(in);
+  out.put(aD.Coord(validIndexWhenUnchecked(in.index())));
+}
+
+CMP_CASE(gp_Dir, "Coord(Standard_Integer) const", local)
+{
+  // Built in the case, as a user's local: see gp_XYZ's case of the same family.
+  double aX = 0.0, aY = 0.0, aZ = 0.0;
+  in.unit(aX, aY, aZ);
+  const gp_Dir aD(aX, aY, aZ);
   out.put(aD.Coord(validIndexWhenUnchecked(in.index())));
 }
 

@@ -21,7 +21,7 @@ static void emitAndRethrow(cmp::Out& out, const gp_GTrsf2d& theG)
 }
 
 //! A power exponent: the harness draws, and every special value Power distinguishes.
-static int exponent(cmp::In& in)
+CMP_BUILDER static int exponent(cmp::In& in)
 {
   static const int kSpecial[] = {0, 1, -1, 2, -2, 3, -3, 4, 5, 7, -8, INT_MIN, INT_MAX, INT_MIN + 1, 1000};
   if (in.pick(2) == 0)
@@ -36,7 +36,7 @@ static const int kGTrsf2dKinds = 11;
 
 //! A general transformation of the given kind: 0..9 a gp_Trsf2d of trsf2dOfKind's kinds (so every form, with
 //! a matrix that passes Trsf2d()'s checks where the setters made it), 10 a gp_Other one.
-static gp_GTrsf2d gtrsf2dOfKind(cmp::In& in, const int theKind)
+CMP_BUILDER static gp_GTrsf2d gtrsf2dOfKind(cmp::In& in, const int theKind)
 {
   if (theKind < kTrsf2dKinds)
   {
@@ -45,15 +45,15 @@ static gp_GTrsf2d gtrsf2dOfKind(cmp::In& in, const int theKind)
   return gp_GTrsf2d(mat2d(in), xy(in));
 }
 
-static gp_GTrsf2d gtrsf2dOfCase(cmp::In& in) { return gtrsf2dOfKind(in, in.caseIndex() % kGTrsf2dKinds); }
+CMP_BUILDER static gp_GTrsf2d gtrsf2dOfCase(cmp::In& in) { return gtrsf2dOfKind(in, in.caseIndex() % kGTrsf2dKinds); }
 
-static gp_GTrsf2d pairedGTrsf2dOfCase(cmp::In& in)
+CMP_BUILDER static gp_GTrsf2d pairedGTrsf2dOfCase(cmp::In& in)
 {
   return gtrsf2dOfKind(in, (in.caseIndex() / kGTrsf2dKinds) % kGTrsf2dKinds);
 }
 
 //! A general transformation of any kind: the harness builder, or one of gtrsf2dOfKind's.
-static gp_GTrsf2d anyGTrsf2d(cmp::In& in)
+CMP_BUILDER static gp_GTrsf2d anyGTrsf2d(cmp::In& in)
 {
   if (in.pick(2) == 0)
   {

@@ -32,7 +32,7 @@ static void emitAndRethrow(cmp::Out& out, const gp_GTrsf& theT)
 
 //! A power exponent: the harness draws, and every value Power distinguishes (0, 1, -1, the other negatives,
 //! which gp_Other does not invert, and the wrap-around of |INT_MIN|).
-static int exponent(cmp::In& in)
+CMP_BUILDER static int exponent(cmp::In& in)
 {
   static const int kSpecial[] = {0, 1, -1, 2, -2, 3, -3, 4, -4, 7, -8, 1000, -1000, INT_MIN, INT_MAX, INT_MIN + 1};
   if (in.pick(2) == 0)
@@ -44,7 +44,7 @@ static int exponent(cmp::In& in)
 
 //! A map whose similarity scale underflowed to 0 (or a denormal) through gp_Trsf::Multiply: Trsf()-based
 //! members then meet gp_Trsf's null-scale throws.
-static gp_GTrsf nullScaleGTrsf(cmp::In& in)
+CMP_BUILDER static gp_GTrsf nullScaleGTrsf(cmp::In& in)
 {
   gp_Trsf aT = similarityOfKind(in, in.pick(10));
   gp_Trsf aTiny;
@@ -55,7 +55,7 @@ static gp_GTrsf nullScaleGTrsf(cmp::In& in)
 }
 
 //! A 4x4 matrix of draws (the last row too, which SetMat4 ignores).
-template <typename T> static NCollection_Mat4<T> mat4(cmp::In& in)
+template <typename T> CMP_BUILDER static NCollection_Mat4<T> mat4(cmp::In& in)
 {
   NCollection_Mat4<T> aMat;
   for (int i = 0; i < 16; ++i)

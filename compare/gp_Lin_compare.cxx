@@ -16,7 +16,7 @@ CMP_SIDE_BEGIN
 //! A line near theL: the same, reversed or a hair off in direction (both parallelism tests of
 //! Distance(gp_Lin) from both sides), through a point of theL or anywhere; or any line, or one whose
 //! direction is stored as (0, 0, 0).
-static gp_Lin otherLine(cmp::In& in, const gp_Lin& theL)
+CMP_BUILDER static gp_Lin otherLine(cmp::In& in, const gp_Lin& theL)
 {
   switch (in.pick(6))
   {
@@ -40,7 +40,7 @@ static gp_Lin otherLine(cmp::In& in, const gp_Lin& theL)
 }
 
 //! A point on theL, by a hair off it, at its origin, or anywhere.
-static gp_Pnt pointNearLine(cmp::In& in, const gp_Lin& theL)
+CMP_BUILDER static gp_Pnt pointNearLine(cmp::In& in, const gp_Lin& theL)
 {
   const gp_Pnt& aP = theL.Location();
   const gp_Dir& aU = theL.Direction();

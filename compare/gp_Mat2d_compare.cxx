@@ -11,7 +11,7 @@
 CMP_SIDE_BEGIN
 
 //! A second matrix for the products: a draw, the first one's transpose, its inverse, or a multiple of it.
-static gp_Mat2d relatedMat2d(cmp::In& in, const gp_Mat2d& theM)
+CMP_BUILDER static gp_Mat2d relatedMat2d(cmp::In& in, const gp_Mat2d& theM)
 {
   switch (in.pick(6))
   {
@@ -27,10 +27,10 @@ static gp_Mat2d relatedMat2d(cmp::In& in, const gp_Mat2d& theM)
 }
 
 //! A row or column index for the compiled accessors, which never throw: 1 and 2 mostly, and anything else.
-static int anyIndex(cmp::In& in) { return in.pick(3) == 0 ? in.index() : 1 + in.pick(2); }
+CMP_BUILDER static int anyIndex(cmp::In& in) { return in.pick(3) == 0 ? in.index() : 1 + in.pick(2); }
 
 //! A power exponent: the harness draws, and every special value Power distinguishes.
-static int exponent(cmp::In& in)
+CMP_BUILDER static int exponent(cmp::In& in)
 {
   static const int kSpecial[] = {0, 1, -1, 2, -2, 3, -3, 4, 5, 7, -8, INT_MIN, INT_MAX, INT_MIN + 1, 1000};
   if (in.pick(2) == 0)

@@ -13,7 +13,7 @@
 CMP_SIDE_BEGIN
 
 //! A scalar for Divide: ordinary and special draws, plus values at and around Resolution().
-static double divisor(cmp::In& in)
+CMP_BUILDER static double divisor(cmp::In& in)
 {
   static const double kEdge[] = {
       0.0, -0.0, 2.2250738585072014e-308, -2.2250738585072014e-308, 2.2250738585072019e-308, 1e-310, 4.9e-324};
@@ -21,7 +21,7 @@ static double divisor(cmp::In& in)
 }
 
 //! A rotation axis: draws (null, tiny, huge and NaN ones included) or unit vectors.
-static gp_XYZ rotationAxis(cmp::In& in)
+CMP_BUILDER static gp_XYZ rotationAxis(cmp::In& in)
 {
   if (in.flag())
   {
@@ -33,7 +33,7 @@ static gp_XYZ rotationAxis(cmp::In& in)
 }
 
 //! An exponent for Power: mostly small, sometimes INT_MIN, INT_MAX and other large ones.
-static int exponent(cmp::In& in) { return in.integer(); }
+CMP_BUILDER static int exponent(cmp::In& in) { return in.integer(); }
 
 CMP_CASE(gp_Mat, "gp_Mat()", random)
 {

@@ -18,7 +18,7 @@ CMP_SIDE_BEGIN
 
 //! Components built so that every comparison of magnitudes in the constructors goes each way, with
 //! ties, zeros, signed zeros, NaN, and 1e300 (an overflowing modulus stores a null direction).
-static double branchPart(cmp::In& in)
+CMP_BUILDER static double branchPart(cmp::In& in)
 {
   static const double kParts[] = {0.0, -0.0, 1.0,  -1.0,  2.0,    -2.0,
                                   0.5, 3.0,  -3.0, 1e300, 1e-300, 4.9406564584124654e-324};
@@ -27,7 +27,7 @@ static double branchPart(cmp::In& in)
 }
 
 //! A line in the plane of theP (or a hair off it, in position or direction), or any line.
-static gp_Lin lineNearPlane(cmp::In& in, const gp_Pln& theP)
+CMP_BUILDER static gp_Lin lineNearPlane(cmp::In& in, const gp_Pln& theP)
 {
   if (in.pick(4) == 0)
   {
@@ -39,7 +39,7 @@ static gp_Lin lineNearPlane(cmp::In& in, const gp_Pln& theP)
 }
 
 //! A plane parallel (or a hair from parallel) to theP, or any plane.
-static gp_Pln planeNear(cmp::In& in, const gp_Pln& theP)
+CMP_BUILDER static gp_Pln planeNear(cmp::In& in, const gp_Pln& theP)
 {
   if (in.pick(4) == 0)
   {

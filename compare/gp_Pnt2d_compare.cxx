@@ -13,7 +13,7 @@
 CMP_SIDE_BEGIN
 
 //! A second point: a draw, the same one, one a hair away, or the origin.
-static gp_Pnt2d relatedPnt2d(cmp::In& in, const gp_Pnt2d& theP)
+CMP_BUILDER static gp_Pnt2d relatedPnt2d(cmp::In& in, const gp_Pnt2d& theP)
 {
   switch (in.pick(5))
   {
@@ -29,7 +29,7 @@ static gp_Pnt2d relatedPnt2d(cmp::In& in, const gp_Pnt2d& theP)
 }
 
 //! A length tolerance: zero, ordinary, negative, special.
-static double linearTol(cmp::In& in)
+CMP_BUILDER static double linearTol(cmp::In& in)
 {
   switch (in.pick(5))
   {

@@ -12,7 +12,7 @@ namespace
 {
 
 //! Four raw draws, not normalized: every family of in.real(), including inf and NaN.
-gp_Quaternion rawQuat(cmp::In& in)
+CMP_BUILDER gp_Quaternion rawQuat(cmp::In& in)
 {
   const double aX = in.real();
   const double aY = in.real();
@@ -22,11 +22,11 @@ gp_Quaternion rawQuat(cmp::In& in)
 }
 
 //! Either a builder quaternion (unit, zero, identity, axis-angle) or a raw one.
-gp_Quaternion anyQuat(cmp::In& in) { return in.flag() ? quat(in) : rawQuat(in); }
+CMP_BUILDER gp_Quaternion anyQuat(cmp::In& in) { return in.flag() ? quat(in) : rawQuat(in); }
 
 //! A vector and one opposite or parallel to it (scaled, sometimes nudged), to reach the
 //! half-turn branches of SetRotation.
-void opposedPair(cmp::In& in, gp_Vec& theFrom, gp_Vec& theTo)
+CMP_BUILDER void opposedPair(cmp::In& in, gp_Vec& theFrom, gp_Vec& theTo)
 {
   double aX = 0.0, aY = 0.0, aZ = 0.0;
   in.unit(aX, aY, aZ);
@@ -48,7 +48,7 @@ void opposedPair(cmp::In& in, gp_Vec& theFrom, gp_Vec& theTo)
 
 //! A middle Euler angle at or beside a gimbal lock: +-pi/2 for three-axis orders, 0 and pi for
 //! proper ones, then a hair or a few ulps away.
-double lockAngle(cmp::In& in)
+CMP_BUILDER double lockAngle(cmp::In& in)
 {
   static const double kLocks[] = {M_PI_2, -M_PI_2, 0.0, M_PI, -M_PI, -0.0};
   double aBeta = kLocks[in.pick(6)];

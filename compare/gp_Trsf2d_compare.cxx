@@ -24,7 +24,7 @@ static void emitAndRethrow(cmp::Out& out, const gp_Trsf2d& theT)
 
 //! A scale factor that hits every test of SetScaleFactor and Invert: +-1 exactly or a hair off, +-DBL_MIN,
 //! +-0, NaN, draws.
-static double scaleFactor(cmp::In& in)
+CMP_BUILDER static double scaleFactor(cmp::In& in)
 {
   static const double kNear[] = {1.0,
                                  -1.0,
@@ -47,7 +47,7 @@ static double scaleFactor(cmp::In& in)
 }
 
 //! A power exponent: the harness draws, and every special value Power distinguishes.
-static int exponent(cmp::In& in)
+CMP_BUILDER static int exponent(cmp::In& in)
 {
   static const int kSpecial[] = {0, 1, -1, 2, -2, 3, -3, 4, 5, 7, -8, INT_MIN, INT_MAX, INT_MIN + 1, 1000};
   if (in.pick(2) == 0)
@@ -58,7 +58,7 @@ static int exponent(cmp::In& in)
 }
 
 //! A translation for SetTranslationPart: null (either sign of zero), at the resolution, tiny, or a draw.
-static gp_Vec2d translation(cmp::In& in)
+CMP_BUILDER static gp_Vec2d translation(cmp::In& in)
 {
   switch (in.pick(5))
   {
@@ -76,7 +76,7 @@ static gp_Vec2d translation(cmp::In& in)
 
 //! The six coefficients of SetValues: free draws, scaled rotations and mirrors, near-orthogonal ones,
 //! singular ones, columns whose squares underflow (Orthogonalize then throws).
-static void coefficients(cmp::In& in, double theA[6])
+CMP_BUILDER static void coefficients(cmp::In& in, double theA[6])
 {
   switch (in.pick(5))
   {

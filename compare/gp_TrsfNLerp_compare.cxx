@@ -13,7 +13,7 @@ CMP_SIDE_BEGIN
 
 //! Parameters: the ends, a hair inside and outside the Confusion() window around them, its edge, inside,
 //! outside, NaN and infinities, and the draws.
-static double trsfLerpT(cmp::In& in)
+CMP_BUILDER static double trsfLerpT(cmp::In& in)
 {
   static const double kParams[] = {0.0,
                                    1.0,
@@ -44,7 +44,7 @@ static double trsfLerpT(cmp::In& in)
 
 //! An end: the builder's transformations of every form, sometimes a uniform scale (so that two ends of opposite
 //! scales interpolate through 0).
-static gp_Trsf lerpEnd(cmp::In& in)
+CMP_BUILDER static gp_Trsf lerpEnd(cmp::In& in)
 {
   if (in.pick(4) == 0)
   {

@@ -28,7 +28,7 @@ static const int kTrsfKinds = 10;
 //! A transformation of the given kind: 0..8 the gp_TrsfForm of the same value, 9 a form outside the
 //! enum. Rotations sometimes carry a null translation (+0 or -0), to reach both branches of the
 //! rotation cases of Multiply and Power.
-static gp_Trsf trsfOfKind(cmp::In& in, const int theKind)
+CMP_BUILDER static gp_Trsf trsfOfKind(cmp::In& in, const int theKind)
 {
   gp_Trsf aT;
   switch (theKind)
@@ -119,14 +119,17 @@ static gp_Trsf trsfOfKind(cmp::In& in, const int theKind)
 }
 
 //! The transformation of the kind the case index selects (the cases walk through every kind in turn).
-static gp_Trsf trsfOfCase(cmp::In& in) { return trsfOfKind(in, in.caseIndex() % kTrsfKinds); }
+CMP_BUILDER static gp_Trsf trsfOfCase(cmp::In& in) { return trsfOfKind(in, in.caseIndex() % kTrsfKinds); }
 
 //! The second of a pair: its kind changes every kTrsfKinds cases, so that trsfOfCase() then
 //! pairedTrsfOfCase() meet every pair of kinds.
-static gp_Trsf pairedTrsfOfCase(cmp::In& in) { return trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds); }
+CMP_BUILDER static gp_Trsf pairedTrsfOfCase(cmp::In& in)
+{
+  return trsfOfKind(in, (in.caseIndex() / kTrsfKinds) % kTrsfKinds);
+}
 
 //! A transformation of any kind: the harness builder, or one of trsfOfKind's.
-static gp_Trsf anyTrsf(cmp::In& in)
+CMP_BUILDER static gp_Trsf anyTrsf(cmp::In& in)
 {
   if (in.pick(2) == 0)
   {
@@ -143,7 +146,7 @@ static void emitAndRethrow(cmp::Out& out, const gp_Trsf& theT)
 }
 
 //! A scale factor that hits every test of SetScaleFactor: +-1 exactly or a hair off, +-DBL_MIN, 0, draws.
-static double scaleFactor(cmp::In& in)
+CMP_BUILDER static double scaleFactor(cmp::In& in)
 {
   static const double kNear[] = {1.0,
                                  -1.0,
@@ -166,7 +169,7 @@ static double scaleFactor(cmp::In& in)
 }
 
 //! A power exponent: the harness draws, and every special value Power distinguishes.
-static int exponent(cmp::In& in)
+CMP_BUILDER static int exponent(cmp::In& in)
 {
   static const int kSpecial[] = {0, 1, -1, 2, -2, 3, -3, 4, 7, -8, INT_MIN, INT_MAX, INT_MIN + 1, 1000};
   if (in.pick(2) == 0)
@@ -177,7 +180,7 @@ static int exponent(cmp::In& in)
 }
 
 //! The twelve coefficients of SetValues: free draws, scaled rotations, near-orthogonal ones, singular ones.
-static void coefficients(cmp::In& in, double theA[12])
+CMP_BUILDER static void coefficients(cmp::In& in, double theA[12])
 {
   switch (in.pick(4))
   {
@@ -688,7 +691,7 @@ CMP_CASE_N(gp_Trsf, "DumpJson(Standard_OStream, Standard_Integer) const", stream
 }
 
 //! The text InitFromJson reads: a dump (full precision or not), sometimes damaged.
-static std::string jsonText(cmp::In& in, const gp_Trsf& theT)
+CMP_BUILDER static std::string jsonText(cmp::In& in, const gp_Trsf& theT)
 {
   std::stringstream aStream;
   if (in.flag())

@@ -14,7 +14,7 @@
 CMP_SIDE_BEGIN
 
 //! A length tolerance: zero, ordinary, tiny, negative, special.
-static double linearTol(cmp::In& in)
+CMP_BUILDER static double linearTol(cmp::In& in)
 {
   switch (in.pick(6))
   {
@@ -32,7 +32,7 @@ static double linearTol(cmp::In& in)
 }
 
 //! An angular tolerance: zero, small, pi/2 and around it, pi, negative, special draws.
-static double angularTol(cmp::In& in)
+CMP_BUILDER static double angularTol(cmp::In& in)
 {
   static const double kTable[] = {0.0, 1e-12, 1e-9, M_PI_2, M_PI, -1e-9};
   if (in.pick(2) == 0)
@@ -44,7 +44,7 @@ static double angularTol(cmp::In& in)
 
 //! A vector, sometimes null (either sign of zero), tiny or at the resolution, for the checks of Angle and
 //! Normalize.
-static gp_Vec2d vec2dOrNull(cmp::In& in)
+CMP_BUILDER static gp_Vec2d vec2dOrNull(cmp::In& in)
 {
   switch (in.pick(8))
   {

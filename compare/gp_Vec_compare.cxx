@@ -11,7 +11,7 @@ namespace
 
 //! A second vector related to theV: independent, parallel, opposite, scaled, slightly turned or null,
 //! so that tolerance tests and the null-magnitude checks see every branch.
-gp_Vec relatedVec(cmp::In& in, const gp_Vec& theV)
+CMP_BUILDER gp_Vec relatedVec(cmp::In& in, const gp_Vec& theV)
 {
   switch (in.pick(7))
   {
@@ -33,7 +33,7 @@ gp_Vec relatedVec(cmp::In& in, const gp_Vec& theV)
 }
 
 //! A length tolerance: zero, ordinary, tiny, huge or special.
-double linearTol(cmp::In& in)
+CMP_BUILDER double linearTol(cmp::In& in)
 {
   switch (in.pick(5))
   {

@@ -12,7 +12,7 @@
 CMP_SIDE_BEGIN
 
 //! A tolerance for IsEqual: zero, small, a draw of the family (may be negative, inf or NaN).
-static double xyzTolerance(cmp::In& in)
+CMP_BUILDER static double xyzTolerance(cmp::In& in)
 {
   switch (in.pick(6))
   {
@@ -30,7 +30,7 @@ static double xyzTolerance(cmp::In& in)
 }
 
 //! A second triple: a draw, or the first one nudged so that the tolerance test is tight.
-static gp_XYZ nearXYZ(cmp::In& in, const gp_XYZ& theV, const double theTol)
+CMP_BUILDER static gp_XYZ nearXYZ(cmp::In& in, const gp_XYZ& theV, const double theTol)
 {
   if (in.pick(3) != 0)
   {
@@ -94,6 +94,17 @@ CMP_CASE(gp_XYZ, "SetZ(Standard_Real)", random)
 CMP_CASE_N(gp_XYZ, "Coord(Standard_Integer) const", indices, 400)
 {
   const gp_XYZ aV = xyz(in);
+  out.put(aV.Coord(validIndexWhenUnchecked(in.index())));
+}
+
+CMP_CASE_N(gp_XYZ, "Coord(Standard_Integer) const", local, 400)
+{
+  // The object built in the case from its draws, so that it can live in registers as a user's local does: there
+  // OCCT's read past x for indices 2 and 3 is undefined behaviour (compare/tools/matrix_known.txt).
+  const double aX = in.real();
+  const double aY = in.real();
+  const double aZ = in.real();
+  const gp_XYZ aV(aX, aY, aZ);
   out.put(aV.Coord(validIndexWhenUnchecked(in.index())));
 }
 
@@ -462,7 +473,7 @@ CMP_CASE(gp_XYZ, "SetLinearForm(gp_XYZ, gp_XYZ)", random)
 
 //! Text already in a stream before a record is dumped: nothing, an opening brace, a separator,
 //! another record, text with an embedded NUL, text already read off the stream.
-static void prefill(cmp::In& in, std::stringstream& theS)
+CMP_BUILDER static void prefill(cmp::In& in, std::stringstream& theS)
 {
   switch (in.pick(7))
   {
@@ -494,7 +505,7 @@ static void prefill(cmp::In& in, std::stringstream& theS)
 }
 
 //! Stream formatting applied before a dump: default, a precision, fixed / scientific / hex, showpos, a width.
-static void format(cmp::In& in, std::ostream& theS)
+CMP_BUILDER static void format(cmp::In& in, std::ostream& theS)
 {
   switch (in.pick(7))
   {
@@ -545,7 +556,7 @@ CMP_CASE(gp_XYZ, "DumpJson(Standard_OStream, Standard_Integer) const", random)
 }
 
 //! A text to read: a dump (sometimes two, sometimes after other text) or a damaged dump.
-static std::string jsonText(cmp::In& in, const gp_XYZ& theV, const char* theName)
+CMP_BUILDER static std::string jsonText(cmp::In& in, const gp_XYZ& theV, const char* theName)
 {
   std::stringstream aS;
   if (in.flag())

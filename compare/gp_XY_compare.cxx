@@ -10,7 +10,7 @@
 CMP_SIDE_BEGIN
 
 //! A tolerance for IsEqual: zero, small, a draw of the family (may be negative, inf or NaN).
-static double xyTolerance(cmp::In& in)
+CMP_BUILDER static double xyTolerance(cmp::In& in)
 {
   switch (in.pick(6))
   {
@@ -28,7 +28,7 @@ static double xyTolerance(cmp::In& in)
 }
 
 //! A second pair: a draw, or the first one moved by exactly the tolerance or a hair more along one axis.
-static gp_XY nearXY(cmp::In& in, const gp_XY& theV, const double theTol)
+CMP_BUILDER static gp_XY nearXY(cmp::In& in, const gp_XY& theV, const double theTol)
 {
   if (in.pick(3) != 0)
   {
@@ -43,7 +43,7 @@ static gp_XY nearXY(cmp::In& in, const gp_XY& theV, const double theTol)
 
 //! A second pair for the products: a draw, the first one, a multiple of it (parallel or antiparallel), its
 //! normal, or a null pair.
-static gp_XY relatedXY(cmp::In& in, const gp_XY& theV)
+CMP_BUILDER static gp_XY relatedXY(cmp::In& in, const gp_XY& theV)
 {
   switch (in.pick(6))
   {

@@ -28,7 +28,7 @@
 namespace CMP_SIDE_NS
 {
 
-inline gp_XYZ xyz(cmp::In& in)
+CMP_BUILDER inline gp_XYZ xyz(cmp::In& in)
 {
   const double aX = in.real();
   const double aY = in.real();
@@ -36,13 +36,13 @@ inline gp_XYZ xyz(cmp::In& in)
   return gp_XYZ(aX, aY, aZ);
 }
 
-inline gp_Vec vec(cmp::In& in) { return gp_Vec(xyz(in)); }
+CMP_BUILDER inline gp_Vec vec(cmp::In& in) { return gp_Vec(xyz(in)); }
 
-inline gp_Pnt pnt(cmp::In& in) { return gp_Pnt(xyz(in)); }
+CMP_BUILDER inline gp_Pnt pnt(cmp::In& in) { return gp_Pnt(xyz(in)); }
 
 //! A direction from in.unit(): unit vectors of every kind, sometimes raw triples (which may throw
 //! Standard_ConstructionError for a null vector, on both sides).
-inline gp_Dir dir(cmp::In& in)
+CMP_BUILDER inline gp_Dir dir(cmp::In& in)
 {
   double aX = 0.0, aY = 0.0, aZ = 0.0;
   in.unit(aX, aY, aZ);
@@ -50,7 +50,7 @@ inline gp_Dir dir(cmp::In& in)
 }
 
 //! The rotation matrix of the unit quaternion (x, y, z, w), written out in harness arithmetic.
-inline gp_Mat matrixOfQuaternion(double theX, double theY, double theZ, double theW)
+CMP_BUILDER inline gp_Mat matrixOfQuaternion(double theX, double theY, double theZ, double theW)
 {
   const double xx = theX * theX, yy = theY * theY, zz = theZ * theZ;
   const double xy = theX * theY, xz = theX * theZ, yz = theY * theZ;
@@ -62,7 +62,7 @@ inline gp_Mat matrixOfQuaternion(double theX, double theY, double theZ, double t
 //! Rotation matrices reaching every branch of a matrix-to-quaternion conversion: trace > 0, each
 //! diagonal entry largest, half turns (trace = -1), exact quarter turns, ties, and, in the special
 //! families, matrices that are no rotation at all.
-inline gp_Mat rotmat(cmp::In& in)
+CMP_BUILDER inline gp_Mat rotmat(cmp::In& in)
 {
   double q[4];
   const int aKind = in.pick(7);
@@ -137,7 +137,7 @@ inline gp_Mat rotmat(cmp::In& in)
 }
 
 //! General matrices: nine draws, rotations, singular ones (dependent rows), diagonal ones.
-inline gp_Mat mat(cmp::In& in)
+CMP_BUILDER inline gp_Mat mat(cmp::In& in)
 {
   switch (in.pick(6))
   {
@@ -168,7 +168,7 @@ inline gp_Mat mat(cmp::In& in)
 
 //! Quaternions: unit ones of every dominant component, raw draws, the zero and identity quaternions,
 //! axis-angle ones with special angles.
-inline gp_Quaternion quat(cmp::In& in)
+CMP_BUILDER inline gp_Quaternion quat(cmp::In& in)
 {
   switch (in.pick(6))
   {
@@ -208,7 +208,7 @@ inline gp_Quaternion quat(cmp::In& in)
   }
 }
 
-inline gp_Ax1 ax1(cmp::In& in)
+CMP_BUILDER inline gp_Ax1 ax1(cmp::In& in)
 {
   const gp_Pnt aP = pnt(in);
   const gp_Dir aD = dir(in);
@@ -217,7 +217,7 @@ inline gp_Ax1 ax1(cmp::In& in)
 
 //! Right-handed frames: from a main direction alone, or with an X direction (which throws
 //! Standard_ConstructionError when parallel to the main one, on both sides).
-inline gp_Ax2 ax2(cmp::In& in)
+CMP_BUILDER inline gp_Ax2 ax2(cmp::In& in)
 {
   const gp_Pnt aP = pnt(in);
   const gp_Dir aN = dir(in);
@@ -230,7 +230,7 @@ inline gp_Ax2 ax2(cmp::In& in)
 }
 
 //! Frames of either handedness.
-inline gp_Ax3 ax3(cmp::In& in)
+CMP_BUILDER inline gp_Ax3 ax3(cmp::In& in)
 {
   const gp_Pnt aP = pnt(in);
   const gp_Dir aN = dir(in);
@@ -271,7 +271,7 @@ inline gp_TrsfForm trsfForm(int theValue) { return static_cast<gp_TrsfForm>(with
 
 //! Transformations of every form, built through their setters; some setters throw on bad draws
 //! (a null scale, say), on both sides.
-inline gp_Trsf trsf(cmp::In& in)
+CMP_BUILDER inline gp_Trsf trsf(cmp::In& in)
 {
   gp_Trsf aT;
   switch (in.pick(11))
@@ -351,7 +351,10 @@ inline gp_Trsf trsf(cmp::In& in)
 }
 
 //! A gp_EulerSequence from in.seq(): the 26 enumerators mostly, sometimes 26..31 (see withinEnumRange).
-inline gp_EulerSequence seq(cmp::In& in) { return static_cast<gp_EulerSequence>(withinEnumRange(in.seq(), 26, 31)); }
+CMP_BUILDER inline gp_EulerSequence seq(cmp::In& in)
+{
+  return static_cast<gp_EulerSequence>(withinEnumRange(in.seq(), 26, 31));
+}
 
 CMP_HARNESS_NOINLINE inline void emit(cmp::Out& out, const gp_XYZ& theV)
 {

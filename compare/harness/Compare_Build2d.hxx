@@ -29,7 +29,7 @@ namespace CMP_SIDE_NS
 
 //! A plane unit vector, or, in the wide, special and mixed families, sometimes none: random angles, the
 //! four axes, nearly an axis, ties such as (1, 1) / sqrt(2), tiny or huge multiples of a unit vector, raw draws.
-inline void unit2(cmp::In& in, double& theX, double& theY)
+CMP_BUILDER inline void unit2(cmp::In& in, double& theX, double& theY)
 {
   const cmp::Mode aMode = in.mode();
   int aKind = in.pick(6);
@@ -89,20 +89,20 @@ inline void unit2(cmp::In& in, double& theX, double& theY)
   }
 }
 
-inline gp_XY xy(cmp::In& in)
+CMP_BUILDER inline gp_XY xy(cmp::In& in)
 {
   const double aX = in.real();
   const double aY = in.real();
   return gp_XY(aX, aY);
 }
 
-inline gp_Vec2d vec2d(cmp::In& in) { return gp_Vec2d(xy(in)); }
+CMP_BUILDER inline gp_Vec2d vec2d(cmp::In& in) { return gp_Vec2d(xy(in)); }
 
-inline gp_Pnt2d pnt2d(cmp::In& in) { return gp_Pnt2d(xy(in)); }
+CMP_BUILDER inline gp_Pnt2d pnt2d(cmp::In& in) { return gp_Pnt2d(xy(in)); }
 
 //! A direction from unit2(): unit vectors of every kind, sometimes raw pairs (which may throw
 //! Standard_ConstructionError for a null vector, on both sides).
-inline gp_Dir2d dir2d(cmp::In& in)
+CMP_BUILDER inline gp_Dir2d dir2d(cmp::In& in)
 {
   double aX = 0.0, aY = 0.0;
   unit2(in, aX, aY);
@@ -110,7 +110,7 @@ inline gp_Dir2d dir2d(cmp::In& in)
 }
 
 //! A second direction related to theD: the same, opposite, normal either way, a hair off, or independent.
-inline gp_Dir2d relatedDir2d(cmp::In& in, const gp_Dir2d& theD)
+CMP_BUILDER inline gp_Dir2d relatedDir2d(cmp::In& in, const gp_Dir2d& theD)
 {
   switch (in.pick(8))
   {
@@ -133,7 +133,7 @@ inline gp_Dir2d relatedDir2d(cmp::In& in, const gp_Dir2d& theD)
 }
 
 //! A second vector related to theV: parallel or antiparallel multiples, normal, a hair off, null, or independent.
-inline gp_Vec2d relatedVec2d(cmp::In& in, const gp_Vec2d& theV)
+CMP_BUILDER inline gp_Vec2d relatedVec2d(cmp::In& in, const gp_Vec2d& theV)
 {
   switch (in.pick(8))
   {
@@ -154,7 +154,7 @@ inline gp_Vec2d relatedVec2d(cmp::In& in, const gp_Vec2d& theV)
 
 //! Plane matrices: general draws, rotations, singular ones (dependent rows, a null row or column, the null
 //! matrix), diagonal and scalar ones.
-inline gp_Mat2d mat2d(cmp::In& in)
+CMP_BUILDER inline gp_Mat2d mat2d(cmp::In& in)
 {
   gp_Mat2d aM;
   switch (in.pick(8))
@@ -206,7 +206,7 @@ inline gp_Mat2d mat2d(cmp::In& in)
   }
 }
 
-inline gp_Ax2d ax2d(cmp::In& in)
+CMP_BUILDER inline gp_Ax2d ax2d(cmp::In& in)
 {
   const gp_Pnt2d aP = pnt2d(in);
   const gp_Dir2d aD = dir2d(in);
@@ -215,7 +215,7 @@ inline gp_Ax2d ax2d(cmp::In& in)
 
 //! Plane frames of either sense, through each constructor; the two-direction one with directions of
 //! every relation (parallel ones included).
-inline gp_Ax22d ax22d(cmp::In& in)
+CMP_BUILDER inline gp_Ax22d ax22d(cmp::In& in)
 {
   switch (in.pick(5))
   {
@@ -245,7 +245,7 @@ inline gp_Ax22d ax22d(cmp::In& in)
 //! Plane transformations of the forms the 2D setters make (identity, translation, rotation, scale, point and
 //! line mirrors, compound ones from frames, coefficients and products), then sometimes a changed scale
 //! factor or translation part; some setters throw on bad draws (a null determinant), on both sides.
-inline gp_Trsf2d trsf2dBySetters(cmp::In& in)
+CMP_BUILDER inline gp_Trsf2d trsf2dBySetters(cmp::In& in)
 {
   gp_Trsf2d aT;
   switch (in.pick(12))
@@ -337,7 +337,7 @@ inline gp_Trsf2d withForm(const gp_Trsf2d& theT, const gp_TrsfForm theForm)
 //! Plane transformations of every form: the setters' forms; in one case of four any form value (in.form()
 //! through trsfForm, so also gp_Ax2Mirror, gp_Other and values outside the enumeration); in one of eight the
 //! XY part of a 3D transformation, whose 2x2 block need not be orthogonal nor match the form.
-inline gp_Trsf2d trsf2d(cmp::In& in)
+CMP_BUILDER inline gp_Trsf2d trsf2d(cmp::In& in)
 {
   if (in.pick(8) == 0)
   {
@@ -357,7 +357,7 @@ const int kTrsf2dKinds = 10;
 //! A plane transformation of the given kind: 0..8 the gp_TrsfForm of the same value (with a matching matrix
 //! where a setter makes that form), 9 a form outside the enumeration. Rotations sometimes carry a null
 //! translation (+0 or -0), for the branches of Multiply and Power that test it.
-inline gp_Trsf2d trsf2dOfKind(cmp::In& in, const int theKind)
+CMP_BUILDER inline gp_Trsf2d trsf2dOfKind(cmp::In& in, const int theKind)
 {
   gp_Trsf2d aT;
   switch (theKind)
@@ -426,17 +426,17 @@ inline gp_Trsf2d trsf2dOfKind(cmp::In& in, const int theKind)
 }
 
 //! The transformation of the kind the case index selects (the cases walk through every kind in turn).
-inline gp_Trsf2d trsf2dOfCase(cmp::In& in) { return trsf2dOfKind(in, in.caseIndex() % kTrsf2dKinds); }
+CMP_BUILDER inline gp_Trsf2d trsf2dOfCase(cmp::In& in) { return trsf2dOfKind(in, in.caseIndex() % kTrsf2dKinds); }
 
 //! The second of a pair: its kind changes every kTrsf2dKinds cases, so that trsf2dOfCase() then
 //! pairedTrsf2dOfCase() meet every pair of kinds.
-inline gp_Trsf2d pairedTrsf2dOfCase(cmp::In& in)
+CMP_BUILDER inline gp_Trsf2d pairedTrsf2dOfCase(cmp::In& in)
 {
   return trsf2dOfKind(in, (in.caseIndex() / kTrsf2dKinds) % kTrsf2dKinds);
 }
 
 //! A plane transformation of any kind: the setter builder, or one of trsf2dOfKind's.
-inline gp_Trsf2d anyTrsf2d(cmp::In& in)
+CMP_BUILDER inline gp_Trsf2d anyTrsf2d(cmp::In& in)
 {
   if (in.pick(2) == 0)
   {
@@ -447,7 +447,7 @@ inline gp_Trsf2d anyTrsf2d(cmp::In& in)
 
 //! General plane transformations: the identity, any gp_Trsf2d, a matrix and a translation, affinities,
 //! entries set one by one; then sometimes a new vectorial or translation part.
-inline gp_GTrsf2d gtrsf2d(cmp::In& in)
+CMP_BUILDER inline gp_GTrsf2d gtrsf2d(cmp::In& in)
 {
   gp_GTrsf2d aG;
   switch (in.pick(7))

@@ -27,7 +27,7 @@ namespace CMP_SIDE_NS
 
 //! Plane frames of every kind ax22d() gives, and one time in five a frame moved by a mirror in a line or
 //! by a transformation of any kind (its directions then need not be unit, normal, or of the setters' sense).
-inline gp_Ax22d curveFrame(cmp::In& in)
+CMP_BUILDER inline gp_Ax22d curveFrame(cmp::In& in)
 {
   gp_Ax22d aFrame = ax22d(in);
   switch (in.pick(10))
@@ -46,7 +46,7 @@ inline gp_Ax22d curveFrame(cmp::In& in)
 
 //! Coefficients of an implicit line: random draws, axis-parallel ones (a null first or second
 //! coefficient), both null (throws), and tiny ones whose squares underflow below gp::Resolution().
-inline void lineCoefficients(cmp::In& in, double& theA, double& theB, double& theC)
+CMP_BUILDER inline void lineCoefficients(cmp::In& in, double& theA, double& theB, double& theC)
 {
   theA = in.real();
   theB = in.real();
@@ -72,7 +72,7 @@ inline void lineCoefficients(cmp::In& in, double& theA, double& theB, double& th
   }
 }
 
-inline gp_Lin2d lin2d(cmp::In& in)
+CMP_BUILDER inline gp_Lin2d lin2d(cmp::In& in)
 {
   switch (in.pick(8))
   {
@@ -102,7 +102,7 @@ inline gp_Lin2d lin2d(cmp::In& in)
 }
 
 //! A second line related to theL: the same, reversed, moved along its normal, turned a hair, normal, or a draw.
-inline gp_Lin2d relatedLin2d(cmp::In& in, const gp_Lin2d& theL)
+CMP_BUILDER inline gp_Lin2d relatedLin2d(cmp::In& in, const gp_Lin2d& theL)
 {
   switch (in.pick(8))
   {
@@ -127,7 +127,7 @@ inline gp_Lin2d relatedLin2d(cmp::In& in, const gp_Lin2d& theL)
   }
 }
 
-inline gp_Circ2d circ2d(cmp::In& in)
+CMP_BUILDER inline gp_Circ2d circ2d(cmp::In& in)
 {
   switch (in.pick(12))
   {
@@ -151,7 +151,7 @@ inline gp_Circ2d circ2d(cmp::In& in)
 
 //! Two radii for an ellipse: in order mostly, equal (a circle), a null minor radius (a segment), both
 //! null, tiny ones whose squares fall below gp::Resolution(), or as drawn (then out of order may throw).
-inline void ellipseRadii(cmp::In& in, double& theMajor, double& theMinor)
+CMP_BUILDER inline void ellipseRadii(cmp::In& in, double& theMajor, double& theMinor)
 {
   theMajor = cmp::builtRadius(in);
   theMinor = cmp::builtRadius(in);
@@ -184,7 +184,7 @@ inline void ellipseRadii(cmp::In& in, double& theMajor, double& theMinor)
   }
 }
 
-inline gp_Elips2d elips2d(cmp::In& in)
+CMP_BUILDER inline gp_Elips2d elips2d(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -202,7 +202,7 @@ inline gp_Elips2d elips2d(cmp::In& in)
 }
 
 //! Two radii for a hyperbola: any non-negative draws, in either order, equal, one or both null, or tiny.
-inline void hyperbolaRadii(cmp::In& in, double& theMajor, double& theMinor)
+CMP_BUILDER inline void hyperbolaRadii(cmp::In& in, double& theMajor, double& theMinor)
 {
   theMajor = cmp::builtRadius(in);
   theMinor = cmp::builtRadius(in);
@@ -226,7 +226,7 @@ inline void hyperbolaRadii(cmp::In& in, double& theMajor, double& theMinor)
   }
 }
 
-inline gp_Hypr2d hypr2d(cmp::In& in)
+CMP_BUILDER inline gp_Hypr2d hypr2d(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -245,7 +245,7 @@ inline gp_Hypr2d hypr2d(cmp::In& in)
 
 //! A focus for a parabola of directrix theD: a draw, on the directrix (its location or further along it),
 //! a hair off it, or far off it (whose squared distance overflows).
-inline gp_Pnt2d focusFor(cmp::In& in, const gp_Ax2d& theD)
+CMP_BUILDER inline gp_Pnt2d focusFor(cmp::In& in, const gp_Ax2d& theD)
 {
   const gp_Pnt2d& aL = theD.Location();
   const gp_Dir2d& aD = theD.Direction();
@@ -270,7 +270,7 @@ inline gp_Pnt2d focusFor(cmp::In& in, const gp_Ax2d& theD)
   }
 }
 
-inline gp_Parab2d parab2d(cmp::In& in)
+CMP_BUILDER inline gp_Parab2d parab2d(cmp::In& in)
 {
   switch (in.pick(12))
   {
@@ -301,7 +301,7 @@ inline gp_Parab2d parab2d(cmp::In& in)
 
 //! The point of the frame theFrame at local coordinates (theU, theV), written out so that both sides
 //! compute the same bits from the same frame.
-inline gp_Pnt2d framePoint(const gp_Ax22d& theFrame, const double theU, const double theV)
+CMP_BUILDER inline gp_Pnt2d framePoint(const gp_Ax22d& theFrame, const double theU, const double theV)
 {
   const gp_Pnt2d& aC = theFrame.Location();
   const gp_Dir2d& aX = theFrame.XDirection();
@@ -310,7 +310,7 @@ inline gp_Pnt2d framePoint(const gp_Ax22d& theFrame, const double theU, const do
 }
 
 //! A curve parameter: ordinary values, 0, +-pi, +-pi/2, +-inf and NaN.
-inline double curveParameter(cmp::In& in)
+CMP_BUILDER inline double curveParameter(cmp::In& in)
 {
   static const double kEdges[] = {0.0,
                                   -0.0,
@@ -330,7 +330,7 @@ inline double curveParameter(cmp::In& in)
 
 //! A point for the distance members of a circle: a draw, the centre, a point on the circle (at a parameter
 //! of curveParameter()), or one a hair inside or outside it.
-inline gp_Pnt2d pointNear(cmp::In& in, const gp_Circ2d& theC)
+CMP_BUILDER inline gp_Pnt2d pointNear(cmp::In& in, const gp_Circ2d& theC)
 {
   switch (in.pick(6))
   {
@@ -350,7 +350,7 @@ inline gp_Pnt2d pointNear(cmp::In& in, const gp_Circ2d& theC)
 
 //! A point for the distance members of a line: a draw, its location, a point on it (at a parameter of
 //! curveParameter() or a draw), or a hair off it.
-inline gp_Pnt2d pointNear(cmp::In& in, const gp_Lin2d& theL)
+CMP_BUILDER inline gp_Pnt2d pointNear(cmp::In& in, const gp_Lin2d& theL)
 {
   const gp_Pnt2d& aL = theL.Location();
   const gp_Dir2d& aD = theL.Direction();
@@ -371,7 +371,7 @@ inline gp_Pnt2d pointNear(cmp::In& in, const gp_Lin2d& theL)
 }
 
 //! A centre for Scale and Rotate: a draw, the curve's location, or the origin.
-template <class Curve> gp_Pnt2d centreFor(cmp::In& in, const Curve& theCurve)
+template <class Curve> CMP_BUILDER gp_Pnt2d centreFor(cmp::In& in, const Curve& theCurve)
 {
   switch (in.pick(5))
   {
@@ -385,7 +385,7 @@ template <class Curve> gp_Pnt2d centreFor(cmp::In& in, const Curve& theCurve)
 }
 
 //! A scale factor: the family's draws, and also 1, -1, +-0, +-inf and NaN.
-inline double scaleFactor(cmp::In& in)
+CMP_BUILDER inline double scaleFactor(cmp::In& in)
 {
   static const double kEdges[] = {1.0,
                                   -1.0,
@@ -405,7 +405,7 @@ inline double scaleFactor(cmp::In& in)
 
 //! A mirror axis for a curve of frame theFrame: a draw, or through its location along one of its (or a
 //! related) direction.
-inline gp_Ax2d axisNear2d(cmp::In& in, const gp_Ax22d& theFrame)
+CMP_BUILDER inline gp_Ax2d axisNear2d(cmp::In& in, const gp_Ax22d& theFrame)
 {
   if (in.pick(3) == 0)
   {

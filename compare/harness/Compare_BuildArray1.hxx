@@ -35,7 +35,7 @@ static const int kArrayBufferSize = 12;
 //! the constructors and Resize reject with Standard_RangeError; with that check compiled out only the empty
 //! theUpper = theLower - 1 is drawn, for Resize none: OCCT's Resize would then free storage it still uses).
 //! Lengths never exceed kArrayBufferSize.
-inline void arrayBounds(cmp::In& in, int& theLower, int& theUpper, const bool theForResize = false)
+CMP_BUILDER inline void arrayBounds(cmp::In& in, int& theLower, int& theUpper, const bool theForResize = false)
 {
   switch (in.pick(8))
   {
@@ -74,11 +74,11 @@ inline void arrayBounds(cmp::In& in, int& theLower, int& theUpper, const bool th
 }
 
 //! A value for an item (the case family's draws).
-inline double arrayItem(cmp::In& in) { return in.real(); }
+CMP_BUILDER inline double arrayItem(cmp::In& in) { return in.real(); }
 
 //! Sets every item of theArray from the draws, through SetValue. The loops over indices count in 64 bits: an
 //! int counter that stops at INT_MAX has been seen compiled into an address computed from INT_MAX + 1.
-inline void fillArray(cmp::In& in, TColStd_Array1OfReal& theArray)
+CMP_BUILDER inline void fillArray(cmp::In& in, TColStd_Array1OfReal& theArray)
 {
   for (long long anIndex = theArray.Lower(); anIndex <= theArray.Upper(); ++anIndex)
   {
@@ -89,7 +89,7 @@ inline void fillArray(cmp::In& in, TColStd_Array1OfReal& theArray)
 //! An array of doubles with every item set: owned (the bounds constructor), borrowed (on theBuffer, which must
 //! outlive it, kArrayBufferSize items), a copy of either, or empty (the default constructor). Throws as the
 //! constructors do for inverted bounds.
-inline std::unique_ptr<TColStd_Array1OfReal> makeArray(cmp::In& in, double* theBuffer)
+CMP_BUILDER inline std::unique_ptr<TColStd_Array1OfReal> makeArray(cmp::In& in, double* theBuffer)
 {
   for (int i = 0; i < kArrayBufferSize; ++i)
   {
@@ -145,7 +145,7 @@ inline void emitArray(cmp::Out& out, const TColStd_Array1OfReal& theArray)
 
 //! An index for a checked access: inside the bounds mostly, one or two outside, INT_MIN and INT_MAX. With the
 //! index check compiled out (OCCT would read outside the array), an index inside the bounds instead.
-inline int arrayIndex(cmp::In& in, const TColStd_Array1OfReal& theArray)
+CMP_BUILDER inline int arrayIndex(cmp::In& in, const TColStd_Array1OfReal& theArray)
 {
   int anIndex = theArray.Lower();
   switch (in.pick(8))

@@ -31,7 +31,7 @@ namespace cmp
 
 //! A length as a constructor or setter of a radius gets it: mostly non-negative draws of the family (NaN,
 //! infinities, denormals and zeros included), sometimes exactly 0, negative, or the raw draw.
-inline double radius(In& in)
+CMP_BUILDER inline double radius(In& in)
 {
   switch (in.pick(10))
   {
@@ -50,7 +50,7 @@ inline double radius(In& in)
 
 //! A cone semi-angle: valid ones mostly, also the edges of the valid range (0, +-gp::Resolution(), +-pi/2
 //! and one ulp inside), angles beyond it (pi, 2, -3, 1e300), specials, and any draw of the family.
-inline double semiAngle(In& in)
+CMP_BUILDER inline double semiAngle(In& in)
 {
   static const double kEdges[] = {0.0,
                                   -0.0,
@@ -93,11 +93,11 @@ inline double semiAngle(In& in)
 
 //! A length for the builders of the objects other members are called on: the family of radius() with
 //! fewer negative draws, so that most objects get built (the constructor and setter cases take radius()).
-inline double builtRadius(In& in) { return in.pick(4) == 0 ? radius(in) : std::fabs(in.real()); }
+CMP_BUILDER inline double builtRadius(In& in) { return in.pick(4) == 0 ? radius(in) : std::fabs(in.real()); }
 
 //! A semi-angle the cone constructor accepts: ordinary ones of either sign, and the valid ends of the
 //! range (2 * gp::Resolution(), 1e-300, one and two ulps below pi/2); sometimes any semiAngle() draw.
-inline double validSemiAngle(In& in)
+CMP_BUILDER inline double validSemiAngle(In& in)
 {
   static const double kValidEdges[] = {2.0 * DBL_MIN,      1e-300, 1e-8,  1.5707963267948963,
                                        1.5707963267948961, 1.5,    M_PI_4};
@@ -123,7 +123,7 @@ namespace CMP_SIDE_NS
 
 //! Right-handed frames of every kind ax2() gives, and frames whose X direction is (nearly) the main one:
 //! exactly parallel or opposite throws Standard_ConstructionError on both sides.
-inline gp_Ax2 frame2(cmp::In& in)
+CMP_BUILDER inline gp_Ax2 frame2(cmp::In& in)
 {
   if (in.pick(8) != 0)
   {
@@ -135,7 +135,7 @@ inline gp_Ax2 frame2(cmp::In& in)
 }
 
 //! Frames of either handedness, of every kind ax3() gives, and with X (nearly) along the main direction.
-inline gp_Ax3 frame3(cmp::In& in)
+CMP_BUILDER inline gp_Ax3 frame3(cmp::In& in)
 {
   if (in.pick(8) != 0)
   {
@@ -152,13 +152,13 @@ inline gp_Ax3 frame3(cmp::In& in)
 }
 
 //! An axis along (or a hair from) a direction of theFrame, or a draw: for SetAxis and the mirrors.
-template <class Frame> gp_Ax1 axisNear(cmp::In& in, const Frame& theFrame)
+template <class Frame> CMP_BUILDER gp_Ax1 axisNear(cmp::In& in, const Frame& theFrame)
 {
   const gp_Pnt aP = in.pick(3) == 0 ? theFrame.Location() : pnt(in);
   return gp_Ax1(aP, branchDir(in, theFrame));
 }
 
-inline gp_Lin lin(cmp::In& in)
+CMP_BUILDER inline gp_Lin lin(cmp::In& in)
 {
   switch (in.pick(6))
   {
@@ -175,7 +175,7 @@ inline gp_Lin lin(cmp::In& in)
   }
 }
 
-inline gp_Pln pln(cmp::In& in)
+CMP_BUILDER inline gp_Pln pln(cmp::In& in)
 {
   switch (in.pick(8))
   {
@@ -197,7 +197,7 @@ inline gp_Pln pln(cmp::In& in)
   }
 }
 
-inline gp_Circ circ(cmp::In& in)
+CMP_BUILDER inline gp_Circ circ(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -209,7 +209,7 @@ inline gp_Circ circ(cmp::In& in)
 
 //! Ellipses: the radii drawn in order mostly, sometimes as they come (a minor radius beyond the major one
 //! throws), equal radii (a circle), a null minor radius (a segment).
-inline gp_Elips elips(cmp::In& in)
+CMP_BUILDER inline gp_Elips elips(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -240,7 +240,7 @@ inline gp_Elips elips(cmp::In& in)
   return gp_Elips(aFrame, aMajor, aMinor);
 }
 
-inline gp_Hypr hypr(cmp::In& in)
+CMP_BUILDER inline gp_Hypr hypr(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -251,7 +251,7 @@ inline gp_Hypr hypr(cmp::In& in)
   return gp_Hypr(aFrame, aMajor, cmp::builtRadius(in));
 }
 
-inline gp_Parab parab(cmp::In& in)
+CMP_BUILDER inline gp_Parab parab(cmp::In& in)
 {
   switch (in.pick(12))
   {
@@ -273,7 +273,7 @@ inline gp_Parab parab(cmp::In& in)
   }
 }
 
-inline gp_Cylinder cylinder(cmp::In& in)
+CMP_BUILDER inline gp_Cylinder cylinder(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -283,7 +283,7 @@ inline gp_Cylinder cylinder(cmp::In& in)
   return gp_Cylinder(aFrame, cmp::builtRadius(in));
 }
 
-inline gp_Cone cone(cmp::In& in)
+CMP_BUILDER inline gp_Cone cone(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -299,7 +299,7 @@ inline gp_Cone cone(cmp::In& in)
   return aCone;
 }
 
-inline gp_Sphere sphere(cmp::In& in)
+CMP_BUILDER inline gp_Sphere sphere(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {
@@ -311,7 +311,7 @@ inline gp_Sphere sphere(cmp::In& in)
 
 //! Tori: radii in any order (a minor radius beyond the major one makes a self-intersecting torus), equal
 //! radii, a null major or minor radius.
-inline gp_Torus torus(cmp::In& in)
+CMP_BUILDER inline gp_Torus torus(cmp::In& in)
 {
   if (in.pick(12) == 0)
   {

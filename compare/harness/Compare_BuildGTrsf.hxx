@@ -38,7 +38,7 @@ static const int kGTrsfKinds = 18;
 //! Vectorial parts for the general maps: rotations, scaled rotations (negative scales give a negative
 //! determinant), rotations a hair from orthogonal (inside and beyond SetForm's 1e-12), mirrors, general,
 //! singular and diagonal matrices (mat() mixes in infinities, NaN, zeros and huge magnitudes).
-inline gp_Mat gtrsfMatrix(cmp::In& in)
+CMP_BUILDER inline gp_Mat gtrsfMatrix(cmp::In& in)
 {
   switch (in.pick(9))
   {
@@ -92,7 +92,7 @@ inline gp_Mat gtrsfMatrix(cmp::In& in)
 }
 
 //! A similarity of the given kind: 0..8 the gp_TrsfForm of the same value, 9 a stored form outside the enum.
-inline gp_Trsf similarityOfKind(cmp::In& in, const int theKind)
+CMP_BUILDER inline gp_Trsf similarityOfKind(cmp::In& in, const int theKind)
 {
   gp_Trsf aT;
   switch (theKind)
@@ -158,7 +158,7 @@ inline gp_Trsf similarityOfKind(cmp::In& in, const int theKind)
 
 //! A general map of the given kind (0..kGTrsfKinds - 1, see kGTrsfKinds). Setters that throw in the middle
 //! (SetForm on a singular matrix) are caught: the object keeps what they left, on both sides.
-inline gp_GTrsf gtrsfOfKind(cmp::In& in, const int theKind)
+CMP_BUILDER inline gp_GTrsf gtrsfOfKind(cmp::In& in, const int theKind)
 {
   if (theKind < 10)
   {
@@ -243,14 +243,17 @@ inline gp_GTrsf gtrsfOfKind(cmp::In& in, const int theKind)
 }
 
 //! The map of the kind the case index selects (the cases walk through every kind in turn).
-inline gp_GTrsf gtrsfOfCase(cmp::In& in) { return gtrsfOfKind(in, in.caseIndex() % kGTrsfKinds); }
+CMP_BUILDER inline gp_GTrsf gtrsfOfCase(cmp::In& in) { return gtrsfOfKind(in, in.caseIndex() % kGTrsfKinds); }
 
 //! The second of a pair: its kind changes every kGTrsfKinds cases, so that gtrsfOfCase() then
 //! pairedGTrsfOfCase() meet every pair of kinds.
-inline gp_GTrsf pairedGTrsfOfCase(cmp::In& in) { return gtrsfOfKind(in, (in.caseIndex() / kGTrsfKinds) % kGTrsfKinds); }
+CMP_BUILDER inline gp_GTrsf pairedGTrsfOfCase(cmp::In& in)
+{
+  return gtrsfOfKind(in, (in.caseIndex() / kGTrsfKinds) % kGTrsfKinds);
+}
 
 //! A map of any kind.
-inline gp_GTrsf anyGTrsf(cmp::In& in) { return gtrsfOfKind(in, in.pick(kGTrsfKinds)); }
+CMP_BUILDER inline gp_GTrsf anyGTrsf(cmp::In& in) { return gtrsfOfKind(in, in.pick(kGTrsfKinds)); }
 
 //! The four parts: form, M, t, and the scale (through Trsf() where that is allowed, else as the JSON text
 //! prints it at full precision: the only way the scale of a gp_Other map shows).

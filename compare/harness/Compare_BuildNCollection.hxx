@@ -64,9 +64,9 @@ namespace CMP_SIDE_NS
 //! underflows to 0 or a denormal for wide and special draws); float specials besides, in the special families.
 template <typename T> inline T ncElem(cmp::In& in);
 
-template <> inline double ncElem<double>(cmp::In& in) { return in.real(); }
+template <> CMP_BUILDER inline double ncElem<double>(cmp::In& in) { return in.real(); }
 
-template <> inline float ncElem<float>(cmp::In& in)
+template <> CMP_BUILDER inline float ncElem<float>(cmp::In& in)
 {
   if ((in.mode() == cmp::Mode::Special || in.mode() == cmp::Mode::Mixed) && in.pick(3) == 0)
   {
@@ -80,7 +80,7 @@ template <> inline float ncElem<float>(cmp::In& in)
 
 //! A scalar factor or divisor: the draws, and the values that divide or multiply specially (0, -0, 1, -1, NaN,
 //! infinities, tiny and huge values).
-template <typename T> inline T ncScalar(cmp::In& in)
+template <typename T> CMP_BUILDER inline T ncScalar(cmp::In& in)
 {
   static const double kSpecial[] = {0.0, -0.0, 1.0, -1.0, 2.0, 0.5, 1e-30, 1e30, 3.0};
   switch (in.pick(5))
@@ -92,14 +92,14 @@ template <typename T> inline T ncScalar(cmp::In& in)
   }
 }
 
-template <typename T> inline NCollection_Vec2<T> ncVec2(cmp::In& in)
+template <typename T> CMP_BUILDER inline NCollection_Vec2<T> ncVec2(cmp::In& in)
 {
   const T aX = ncElem<T>(in);
   const T aY = ncElem<T>(in);
   return NCollection_Vec2<T>(aX, aY);
 }
 
-template <typename T> inline NCollection_Vec3<T> ncVec3(cmp::In& in)
+template <typename T> CMP_BUILDER inline NCollection_Vec3<T> ncVec3(cmp::In& in)
 {
   if (in.pick(8) == 0)
   {
@@ -111,7 +111,7 @@ template <typename T> inline NCollection_Vec3<T> ncVec3(cmp::In& in)
   return NCollection_Vec3<T>(aX, aY, aZ);
 }
 
-template <typename T> inline NCollection_Vec4<T> ncVec4(cmp::In& in)
+template <typename T> CMP_BUILDER inline NCollection_Vec4<T> ncVec4(cmp::In& in)
 {
   if (in.pick(8) == 0)
   {
@@ -126,7 +126,7 @@ template <typename T> inline NCollection_Vec4<T> ncVec4(cmp::In& in)
 
 //! 3x3 matrices: the identity, zero, free draws, singular ones (a row a multiple of another), diagonal ones,
 //! rotations (the harness's rotation matrices, rounded to T), and ones with signed zeros.
-template <typename T> inline NCollection_Mat3<T> ncMat3(cmp::In& in)
+template <typename T> CMP_BUILDER inline NCollection_Mat3<T> ncMat3(cmp::In& in)
 {
   NCollection_Mat3<T> aMat;
   switch (in.pick(8))
@@ -182,7 +182,7 @@ template <typename T> inline NCollection_Mat3<T> ncMat3(cmp::In& in)
 
 //! 4x4 matrices: the identity, zero, free draws, affine ones (a rotation or any 3x3 block, a translation, the
 //! last row 0 0 0 1), perspective-like ones, singular ones (two equal rows), and ones with signed zeros.
-template <typename T> inline NCollection_Mat4<T> ncMat4(cmp::In& in)
+template <typename T> CMP_BUILDER inline NCollection_Mat4<T> ncMat4(cmp::In& in)
 {
   NCollection_Mat4<T> aMat;
   switch (in.pick(9))
@@ -280,35 +280,35 @@ template <typename T> inline void emit(cmp::Out& out, const NCollection_Mat4<T>&
 inline void emit(cmp::Out& out, float theValue) { out.put(static_cast<double>(theValue)); }
 
 //! The builder of the type theTag points to (overloads on a null pointer of that type).
-template <typename T> inline NCollection_Vec2<T> ncMake(cmp::In& in, const NCollection_Vec2<T>*)
+template <typename T> CMP_BUILDER inline NCollection_Vec2<T> ncMake(cmp::In& in, const NCollection_Vec2<T>*)
 {
   return ncVec2<T>(in);
 }
-template <typename T> inline NCollection_Vec3<T> ncMake(cmp::In& in, const NCollection_Vec3<T>*)
+template <typename T> CMP_BUILDER inline NCollection_Vec3<T> ncMake(cmp::In& in, const NCollection_Vec3<T>*)
 {
   return ncVec3<T>(in);
 }
-template <typename T> inline NCollection_Vec4<T> ncMake(cmp::In& in, const NCollection_Vec4<T>*)
+template <typename T> CMP_BUILDER inline NCollection_Vec4<T> ncMake(cmp::In& in, const NCollection_Vec4<T>*)
 {
   return ncVec4<T>(in);
 }
-template <typename T> inline NCollection_Mat3<T> ncMake(cmp::In& in, const NCollection_Mat3<T>*)
+template <typename T> CMP_BUILDER inline NCollection_Mat3<T> ncMake(cmp::In& in, const NCollection_Mat3<T>*)
 {
   return ncMat3<T>(in);
 }
-template <typename T> inline NCollection_Mat4<T> ncMake(cmp::In& in, const NCollection_Mat4<T>*)
+template <typename T> CMP_BUILDER inline NCollection_Mat4<T> ncMake(cmp::In& in, const NCollection_Mat4<T>*)
 {
   return ncMat4<T>(in);
 }
 //! A value of type TheType from its builder.
-template <typename TheType> inline TheType ncMake(cmp::In& in)
+template <typename TheType> CMP_BUILDER inline TheType ncMake(cmp::In& in)
 {
   return ncMake(in, static_cast<const TheType*>(nullptr));
 }
 
 //! A second operand for a binary member: a fresh draw mostly, theFirst itself, or theFirst with one element
 //! changed (a sign flip of a zero included).
-template <typename TheType> inline TheType ncPartner(cmp::In& in, const TheType& theFirst)
+template <typename TheType> CMP_BUILDER inline TheType ncPartner(cmp::In& in, const TheType& theFirst)
 {
   switch (in.pick(6))
   {
@@ -359,7 +359,7 @@ template <typename TheType> inline void ncDumpJson(cmp::In& in, cmp::Out& out, c
 }
 
 //! A row or column index 0..2 (or 0..3 when theLast is 3): accessors do not check them.
-inline size_t ncIndex(cmp::In& in, size_t theLast)
+CMP_BUILDER inline size_t ncIndex(cmp::In& in, size_t theLast)
 {
   return static_cast<size_t>(in.pick(static_cast<int>(theLast) + 1));
 }

@@ -13,7 +13,7 @@ namespace cmp
 {
 
 //! A tolerance: zero, the library's usual ones, a draw of the family, a NaN or an infinity.
-inline double tolerance(In& in)
+CMP_BUILDER inline double tolerance(In& in)
 {
   switch (in.pick(9))
   {
@@ -42,7 +42,7 @@ namespace CMP_SIDE_NS
 {
 
 //! theBase itself, reversed, or moved by a hair (inside or outside the 1e-12 angular threshold).
-inline gp_Dir nearDir(cmp::In& in, const gp_Dir& theBase)
+CMP_BUILDER inline gp_Dir nearDir(cmp::In& in, const gp_Dir& theBase)
 {
   double aX = theBase.X(), aY = theBase.Y(), aZ = theBase.Z();
   if (in.flag())
@@ -70,7 +70,7 @@ inline gp_Dir nearDir(cmp::In& in, const gp_Dir& theBase)
 
 //! A direction for the setters of a gp_Ax2 or gp_Ax3: near the frame's X, Y or main direction
 //! (every branch of the setters), or a draw.
-template <class Frame> gp_Dir branchDir(cmp::In& in, const Frame& theFrame)
+template <class Frame> CMP_BUILDER gp_Dir branchDir(cmp::In& in, const Frame& theFrame)
 {
   switch (in.pick(5))
   {
@@ -86,7 +86,7 @@ template <class Frame> gp_Dir branchDir(cmp::In& in, const Frame& theFrame)
 }
 
 //! A point on the plane of a gp_Ax2 or gp_Ax3 (or by a hair off it), for IsCoplanar.
-template <class Frame> gp_Pnt pointNearPlane(cmp::In& in, const Frame& theFrame)
+template <class Frame> CMP_BUILDER gp_Pnt pointNearPlane(cmp::In& in, const Frame& theFrame)
 {
   const gp_Pnt& aP = theFrame.Location();
   const gp_Dir& aX = theFrame.XDirection();

@@ -29,6 +29,20 @@
 #define CMP_HARNESS_NOINLINE
 #endif
 
+// The builders: every harness function that turns draws into a member's inputs (it takes an In and no Out) is
+// compiled on its own and, with GCC, without contraction. Inline in a case, the inputs would be computed with the
+// case's contraction, which GCC decides after inlining with budgets taken over the whole translation unit: the
+// two sides' units differ, so on FMA targets each side could fuse other products and pass the member different
+// inputs. Compiled alike on both sides, the builders give both the same inputs; the members under test stay in the
+// case, compiled as user code. (clang contracts within one expression only, the same on both sides.)
+#if defined(__GNUC__) && !defined(__clang__)
+#define CMP_BUILDER __attribute__((noinline, optimize("fp-contract=off")))
+#elif defined(__clang__)
+#define CMP_BUILDER __attribute__((noinline))
+#else
+#define CMP_BUILDER
+#endif
+
 namespace cmp
 {
 

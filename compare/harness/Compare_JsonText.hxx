@@ -21,7 +21,7 @@ namespace cmp
 {
 
 //! A number as some writer might have spelled it, or something that is no number at all.
-inline std::string jsonNumber(In& in, double theValue)
+CMP_BUILDER inline std::string jsonNumber(In& in, double theValue)
 {
   char aBuf[64];
   switch (in.pick(16))
@@ -52,7 +52,7 @@ inline std::string jsonNumber(In& in, double theValue)
 }
 
 //! One `"Name": [a, b, c]` field, sometimes damaged (name, brackets, separators).
-inline std::string jsonField(In& in, const char* theName, const double theValues[3], bool theDamage)
+CMP_BUILDER inline std::string jsonField(In& in, const char* theName, const double theValues[3], bool theDamage)
 {
   std::string aName = theName;
   std::string aOpen = "\": [", aSep1 = ", ", aSep2 = ", ", aClose = "]";
@@ -95,7 +95,7 @@ inline std::string jsonField(In& in, const char* theName, const double theValues
 
 //! Three values for a field: a location from the family, or direction-like triples (unit, null,
 //! huge, NaN) so that the normalization after reading is reached in every way.
-inline void jsonTriple(In& in, bool theIsDirection, double theValues[3])
+CMP_BUILDER inline void jsonTriple(In& in, bool theIsDirection, double theValues[3])
 {
   if (!theIsDirection || in.pick(6) == 0)
   {
@@ -134,7 +134,7 @@ inline void jsonTriple(In& in, bool theIsDirection, double theValues[3])
 //! damaged or renamed, the whole text sometimes cut, holed by a NUL or short of a character), and
 //! the 1-based position to read it from: mostly the start of the first field, also 0, -1, the end,
 //! past the end and anywhere inside.
-inline std::string jsonFieldsText(In& in, const char* const* theNames, int theCount, int& thePos)
+CMP_BUILDER inline std::string jsonFieldsText(In& in, const char* const* theNames, int theCount, int& thePos)
 {
   static const char* const kPrefixes[] = {
       "", "", "", "{", "abc", ", ", "{\"gp_Ax\": {", "[", "\"Location\": [1, 2, 3], "};
@@ -208,7 +208,7 @@ inline std::string jsonFieldsText(In& in, const char* const* theNames, int theCo
 }
 
 //! Sets up theStream's formatting from the draws: precision, float field, width, sign.
-inline void jsonFormat(In& in, std::ostream& theStream)
+CMP_BUILDER inline void jsonFormat(In& in, std::ostream& theStream)
 {
   switch (in.pick(6))
   {
@@ -247,7 +247,7 @@ inline std::string jsonExact(double theValue)
 
 //! A one-record text `"theName": [x, y, z]` for the reader: well formed, after ", ", other names,
 //! truncated, malformed values, a NUL inside.
-inline std::string recordText(In& in, const std::string& theName)
+CMP_BUILDER inline std::string recordText(In& in, const std::string& theName)
 {
   const std::string aGood =
       "\"" + theName + "\": [" + jsonExact(in.real()) + ", " + jsonExact(in.real()) + ", " + jsonExact(in.real()) + "]";
@@ -286,7 +286,7 @@ inline std::string recordText(In& in, const std::string& theName)
 
 //! A start position in theText: 1 mostly, also before the text, at and past its end, inside it, and
 //! at the second record when there is one.
-inline int recordPos(In& in, const std::string& theText)
+CMP_BUILDER inline int recordPos(In& in, const std::string& theText)
 {
   const int aLength = static_cast<int>(theText.size());
   switch (in.pick(8))

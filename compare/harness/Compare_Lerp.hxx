@@ -9,7 +9,7 @@ namespace CMP_SIDE_NS
 {
 
 //! A builder quaternion or four raw draws.
-inline gp_Quaternion lerpQuat(cmp::In& in)
+CMP_BUILDER inline gp_Quaternion lerpQuat(cmp::In& in)
 {
   if (in.flag())
   {
@@ -20,7 +20,7 @@ inline gp_Quaternion lerpQuat(cmp::In& in)
 }
 
 //! Interpolation parameters: mostly in [0, 1] with its ends, sometimes any draw.
-inline double lerpParam(cmp::In& in)
+CMP_BUILDER inline double lerpParam(cmp::In& in)
 {
   switch (in.pick(5))
   {
@@ -37,7 +37,7 @@ inline double lerpParam(cmp::In& in)
 
 //! Two ends: independent, equal, close to each other (where SLerp caps the cosine), or nearly opposite
 //! (the close end negated).
-inline void lerpEnds(cmp::In& in, gp_Quaternion& theStart, gp_Quaternion& theEnd)
+CMP_BUILDER inline void lerpEnds(cmp::In& in, gp_Quaternion& theStart, gp_Quaternion& theEnd)
 {
   theStart = lerpQuat(in);
   switch (in.pick(4))
