@@ -1,6 +1,6 @@
 // TKMath-lite comparison cases of TKMathLite_Batch.hxx against OCCT 7.6.3: the clone's side runs the batch
 // function on an array, OCCT's side the scalar member OCCT has for it on each element, and every element must
-// match. Arrays of 0 to 13 elements (every remainder of two and four lanes) from the harness families, with
+// match. Arrays of 0 to 17 elements (every remainder of two, four and eight lanes) from the harness families, with
 // the instruction set drawn per call (the clone's side pins it; OCCT's side draws it too, so the draws pair).
 // Header-inline members (gp_Trsf::Transforms, the gp_Quaternion products) are OCCT's expressions compiled in
 // the user's build: on FMA targets they may contract there and not in the library (compare/tools/matrix_known.txt).
@@ -24,14 +24,14 @@ CMP_SIDE_BEGIN
 
 namespace
 {
-//! The longest array of a call: three blocks of four lanes and one more.
-const int kMostElements = 13;
+//! The longest array of a call: two blocks of eight lanes and one more.
+const int kMostElements = 17;
 
 //! The number of elements of this call, then the instruction set the clone's side runs it with.
 CMP_BUILDER std::size_t drawCount(cmp::In& in)
 {
   const std::size_t aCount = static_cast<std::size_t>(in.pick(kMostElements + 1));
-  const int anIsa = in.pick(3);
+  const int anIsa = in.pick(4);
 #if defined(CMP_SIDE_CLONE)
   TKMathLite::SetBatchIsa(static_cast<TKMathLite::BatchIsa>(anIsa));
 #else
@@ -425,7 +425,7 @@ CMP_CASE(TKMathLite_Batch, "BatchIsaInUse()", random)
   (void)drawCount(in);
 #if defined(CMP_SIDE_CLONE)
   const int anIsa = static_cast<int>(TKMathLite::BatchIsaInUse());
-  out.put(anIsa >= 0 && anIsa <= 2);
+  out.put(anIsa >= 0 && anIsa <= 3);
 #else
   out.put(true);
 #endif
@@ -434,7 +434,7 @@ CMP_CASE(TKMathLite_Batch, "BatchIsaInUse()", random)
 CMP_CASE(TKMathLite_Batch, "SetBatchIsa(BatchIsa)", random)
 {
   // No OCCT counterpart: the instruction set granted is never one above the one asked for.
-  const int anAsked = in.pick(3);
+  const int anAsked = in.pick(4);
 #if defined(CMP_SIDE_CLONE)
   out.put(static_cast<int>(TKMathLite::SetBatchIsa(static_cast<TKMathLite::BatchIsa>(anAsked))) <= anAsked);
 #else

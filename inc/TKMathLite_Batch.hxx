@@ -19,8 +19,8 @@ TKMATHLITE_NS_BEGIN
 //! contiguous; theCount may be 0 (no pointer is then read) and an array is otherwise never null (else
 //! Standard_ProgramError). An output of the input's type may be the input itself or overlap it anywhere: the
 //! result is as if every input were read before any output is written. The gp_Trsf or gp_Quaternion applied is read
-//! once, before. Rows of three doubles (x, y, z) are gp_XYZ's coordinates. SSE2 or AVX2 (chosen at run time) without
-//! FMA.
+//! once, before. Rows of three doubles (x, y, z) are gp_XYZ's coordinates. SSE2, AVX2 or AVX-512F (chosen at run
+//! time) without FMA.
 namespace TKMathLite
 {
 
@@ -29,7 +29,8 @@ enum class BatchIsa
 {
   Scalar, //!< one element at a time
   Sse2,   //!< two elements at a time
-  Avx2    //!< four elements at a time (where the CPU has AVX2)
+  Avx2,   //!< four elements at a time (where the CPU has AVX2)
+  Avx512  //!< eight elements at a time (where the CPU has AVX-512F)
 };
 
 //! The instruction set in use: the best the CPU has, unless pinned by SetBatchIsa.

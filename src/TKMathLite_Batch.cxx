@@ -14,9 +14,13 @@ TKMATHLITE_NS_BEGIN
 
 namespace TKMathLite_BatchKernels
 {
-// TKMathLite_BatchAvx2.cxx.
+// TKMathLite_BatchAvx2.cxx and TKMathLite_BatchAvx512.cxx.
 void runRowsAvx2(RowWork theWork, const Affine& theA, const Rotation& theR, const double* theIn, double* theOut,
                  std::size_t theCount);
+void runRowsAvx512(RowWork theWork, const Affine& theA, const Rotation& theR, const double* theIn, double* theOut,
+                   std::size_t theCount);
+void runQuadsAvx2(QuadWork theWork, const double theQ[4], const double* theIn, double* theOut, std::size_t theCount);
+void runQuadsAvx512(QuadWork theWork, const double theQ[4], const double* theIn, double* theOut, std::size_t theCount);
 } // namespace TKMathLite_BatchKernels
 
 namespace
@@ -29,11 +33,18 @@ static_assert(sizeof(gp_XYZ) == 3 * sizeof(double) && std::is_standard_layout<gp
 static_assert(sizeof(gp_Pnt) == sizeof(gp_XYZ) && std::is_standard_layout<gp_Pnt>::value, "gp_Pnt layout");
 static_assert(sizeof(gp_Vec) == sizeof(gp_XYZ) && std::is_standard_layout<gp_Vec>::value, "gp_Vec layout");
 static_assert(sizeof(gp_Dir) == sizeof(gp_XYZ) && std::is_standard_layout<gp_Dir>::value, "gp_Dir layout");
+static_assert(sizeof(gp_Quaternion) == 4 * sizeof(double) && std::is_standard_layout<gp_Quaternion>::value,
+              "gp_Quaternion layout");
+static_assert(sizeof(gp_Mat) == 9 * sizeof(double) && std::is_standard_layout<gp_Mat>::value, "gp_Mat layout");
 
 //! The best instruction set of this CPU.
 BatchIsa bestIsa()
 {
 #if defined(TKMATHLITE_BATCH_X86)
+  if (__builtin_cpu_supports("avx512f"))
+  {
+    return BatchIsa::Avx512;
+  }
   return __builtin_cpu_supports("avx2") ? BatchIsa::Avx2 : BatchIsa::Sse2;
 #else
   return BatchIsa::Scalar;
@@ -86,6 +97,9 @@ void runRows(const RowWork theWork, const Affine& theA, const Rotation& theR, co
   switch (static_cast<BatchIsa>(isaInUse().load(std::memory_order_relaxed)))
   {
 #if defined(TKMATHLITE_BATCH_X86)
+  case BatchIsa::Avx512:
+    runRowsAvx512(theWork, theA, theR, theIn, theOut, theCount);
+    return;
   case BatchIsa::Avx2:
     runRowsAvx2(theWork, theA, theR, theIn, theOut, theCount);
     return;
@@ -95,6 +109,44 @@ void runRows(const RowWork theWork, const Affine& theA, const Rotation& theR, co
 #endif
   default:
     TKMathLite_BatchKernels::runRows<Lane1>(theWork, theA, theR, theIn, theOut, theCount);
+    return;
+  }
+}
+
+//! Runs theWork over theCount quaternions (rows of four) with the instruction set in use; theQ is the quaternion
+//! of the products (x, y, z, w).
+void runQuads(const QuadWork theWork, const double theQ[4], const double* theIn, double* theOut,
+              const std::size_t theCount)
+{
+  checkArrays(theIn, theOut, theCount);
+  if (theCount == 0)
+  {
+    return;
+  }
+  if (theWork != QuadWork::Matrix && outputAhead(theIn, theOut, 4 * sizeof(double) * theCount))
+  {
+    // Backwards, one quaternion at a time, as runRows does.
+    for (std::size_t anI = theCount; anI-- > 0;)
+    {
+      TKMathLite_BatchKernels::runQuads<Lane1>(theWork, theQ, theIn + 4 * anI, theOut + 4 * anI, 1);
+    }
+    return;
+  }
+  switch (static_cast<BatchIsa>(isaInUse().load(std::memory_order_relaxed)))
+  {
+#if defined(TKMATHLITE_BATCH_X86)
+  case BatchIsa::Avx512:
+    runQuadsAvx512(theWork, theQ, theIn, theOut, theCount);
+    return;
+  case BatchIsa::Avx2:
+    runQuadsAvx2(theWork, theQ, theIn, theOut, theCount);
+    return;
+  case BatchIsa::Sse2:
+    TKMathLite_BatchKernels::runQuads<Lane2>(theWork, theQ, theIn, theOut, theCount);
+    return;
+#endif
+  default:
+    TKMathLite_BatchKernels::runQuads<Lane1>(theWork, theQ, theIn, theOut, theCount);
     return;
   }
 }
@@ -328,22 +380,21 @@ void RotateVectors(const gp_Quaternion& theQ, const double (*theIn)[3], double (
 
 void Multiply(const gp_Quaternion& theQ, const gp_Quaternion* theIn, gp_Quaternion* theOut, const std::size_t theCount)
 {
-  const gp_Quaternion aQ = theQ;
-  eachElement(theIn, theOut, theCount, [&aQ](const gp_Quaternion& theE) { return theE * aQ; });
+  const double aQ[4] = {theQ.X(), theQ.Y(), theQ.Z(), theQ.W()};
+  runQuads(QuadWork::Multiply, aQ, reinterpret_cast<const double*>(theIn), reinterpret_cast<double*>(theOut), theCount);
 }
 void PreMultiply(const gp_Quaternion& theQ, const gp_Quaternion* theIn, gp_Quaternion* theOut,
                  const std::size_t theCount)
 {
-  const gp_Quaternion aQ = theQ;
-  eachElement(theIn, theOut, theCount, [&aQ](const gp_Quaternion& theE) { return aQ * theE; });
+  const double aQ[4] = {theQ.X(), theQ.Y(), theQ.Z(), theQ.W()};
+  runQuads(QuadWork::PreMultiply, aQ, reinterpret_cast<const double*>(theIn), reinterpret_cast<double*>(theOut),
+           theCount);
 }
 void GetMatrix(const gp_Quaternion* theIn, gp_Mat* theOut, const std::size_t theCount)
 {
-  checkArrays(theIn, theOut, theCount);
-  for (std::size_t anI = 0; anI < theCount; ++anI)
-  {
-    theOut[anI] = theIn[anI].GetMatrix();
-  }
+  const double aNone[4] = {0.0, 0.0, 0.0, 1.0};
+  runQuads(QuadWork::Matrix, aNone, reinterpret_cast<const double*>(theIn), reinterpret_cast<double*>(theOut),
+           theCount);
 }
 
 void Multiply(const gp_Trsf& theT, const gp_Trsf* theIn, gp_Trsf* theOut, const std::size_t theCount)

@@ -92,7 +92,43 @@ inline void stream3(double* p, Lane4 x, Lane4 y, Lane4 z)
   _mm256_stream_pd(p + 8, aThird);
 }
 
+// Four rows of four are a 4 x 4 transposition: pairs of rows interleaved, then their 128-bit halves regrouped. The
+// same steps turn the x, y, z and w lanes back into rows.
+inline void transpose4(__m256d a, __m256d b, __m256d c, __m256d d, __m256d& theA, __m256d& theB, __m256d& theC,
+                       __m256d& theD)
+{
+  const __m256d aLowAB = _mm256_unpacklo_pd(a, b);  // a0 b0 a2 b2
+  const __m256d aHighAB = _mm256_unpackhi_pd(a, b); // a1 b1 a3 b3
+  const __m256d aLowCD = _mm256_unpacklo_pd(c, d);
+  const __m256d aHighCD = _mm256_unpackhi_pd(c, d);
+  theA = _mm256_permute2f128_pd(aLowAB, aLowCD, 0x20);
+  theB = _mm256_permute2f128_pd(aHighAB, aHighCD, 0x20);
+  theC = _mm256_permute2f128_pd(aLowAB, aLowCD, 0x31);
+  theD = _mm256_permute2f128_pd(aHighAB, aHighCD, 0x31);
+}
+inline void load4(const double* p, Lane4& x, Lane4& y, Lane4& z, Lane4& w)
+{
+  transpose4(_mm256_loadu_pd(p), _mm256_loadu_pd(p + 4), _mm256_loadu_pd(p + 8), _mm256_loadu_pd(p + 12), x.v, y.v, z.v,
+             w.v);
+}
+inline void store4(double* p, Lane4 x, Lane4 y, Lane4 z, Lane4 w)
+{
+  __m256d a, b, c, d;
+  transpose4(x.v, y.v, z.v, w.v, a, b, c, d);
+  _mm256_storeu_pd(p, a);
+  _mm256_storeu_pd(p + 4, b);
+  _mm256_storeu_pd(p + 8, c);
+  _mm256_storeu_pd(p + 12, d);
+}
+inline void storeLanes(double* p, Lane4 a) { _mm256_storeu_pd(p, a.v); }
+
 } // namespace
+
+void runQuadsAvx2(const QuadWork theWork, const double theQ[4], const double* theIn, double* theOut,
+                  const std::size_t theCount)
+{
+  runQuads<Lane4>(theWork, theQ, theIn, theOut, theCount);
+}
 
 void runRowsAvx2(const RowWork theWork, const Affine& theA, const Rotation& theR, const double* theIn, double* theOut,
                  const std::size_t theCount)

@@ -1,5 +1,6 @@
 // TKMath-lite: the batch kernels of TKMathLite_Batch.hxx, written once over a lane type: one double (Lane1),
-// SSE2's two (Lane2, here) or AVX's four (Lane4, in TKMathLite_BatchAvx2.cxx). Every lane runs the very
+// SSE2's two (Lane2, here), AVX's four (Lane4, in TKMathLite_BatchAvx2.cxx) or AVX-512's eight (Lane8, in
+// TKMathLite_BatchAvx512.cxx). Every lane runs the very
 // operations of the scalar member, in its order, each rounded on its own (the library is compiled without
 // contraction and no lane type has a fused multiply-add), so every element gets the scalar member's bits.
 //
@@ -58,6 +59,14 @@ enum class RowWork
   Rotate        //!< gp_Quaternion::Multiply(gp_Vec)
 };
 
+//! The kinds of work one call does on rows of four (quaternions x, y, z, w).
+enum class QuadWork
+{
+  Multiply,    //!< e * q (gp_Quaternion::Multiplied, e the element)
+  PreMultiply, //!< q * e
+  Matrix       //!< the rotation matrix of e, nine doubles row by row (gp_Quaternion::GetMatrix)
+};
+
 namespace
 {
 
@@ -89,6 +98,22 @@ inline void store3(double* p, Lane1 x, Lane1 y, Lane1 z)
   p[1] = y.v;
   p[2] = z.v;
 }
+inline void load4(const double* p, Lane1& x, Lane1& y, Lane1& z, Lane1& w)
+{
+  x.v = p[0];
+  y.v = p[1];
+  z.v = p[2];
+  w.v = p[3];
+}
+inline void store4(double* p, Lane1 x, Lane1 y, Lane1 z, Lane1 w)
+{
+  p[0] = x.v;
+  p[1] = y.v;
+  p[2] = z.v;
+  p[3] = w.v;
+}
+//! The lanes in order, to p[0 .. kWidth - 1].
+inline void storeLanes(double* p, Lane1 a) { p[0] = a.v; }
 
 #if defined(TKMATHLITE_BATCH_X86)
 //! SSE2's two doubles: two rows of three, regrouped into x, y and z lanes.
@@ -123,6 +148,26 @@ inline void store3(double* p, Lane2 x, Lane2 y, Lane2 z)
   _mm_storeu_pd(p + 2, _mm_shuffle_pd(z.v, x.v, 2));
   _mm_storeu_pd(p + 4, _mm_shuffle_pd(y.v, z.v, 3));
 }
+// Rows (x0 y0 z0 w0)(x1 y1 z1 w1): x and y from the first halves of the two rows, z and w from the second.
+inline void load4(const double* p, Lane2& x, Lane2& y, Lane2& z, Lane2& w)
+{
+  const __m128d a = _mm_loadu_pd(p);
+  const __m128d b = _mm_loadu_pd(p + 2);
+  const __m128d c = _mm_loadu_pd(p + 4);
+  const __m128d d = _mm_loadu_pd(p + 6);
+  x.v = _mm_unpacklo_pd(a, c);
+  y.v = _mm_unpackhi_pd(a, c);
+  z.v = _mm_unpacklo_pd(b, d);
+  w.v = _mm_unpackhi_pd(b, d);
+}
+inline void store4(double* p, Lane2 x, Lane2 y, Lane2 z, Lane2 w)
+{
+  _mm_storeu_pd(p, _mm_unpacklo_pd(x.v, y.v));
+  _mm_storeu_pd(p + 2, _mm_unpacklo_pd(z.v, w.v));
+  _mm_storeu_pd(p + 4, _mm_unpackhi_pd(x.v, y.v));
+  _mm_storeu_pd(p + 6, _mm_unpackhi_pd(z.v, w.v));
+}
+inline void storeLanes(double* p, Lane2 a) { _mm_storeu_pd(p, a.v); }
 #endif
 
 //! Outputs of at least this many rows (8 MiB) are written past the caches where the lane type can (stream3): an
@@ -149,8 +194,9 @@ inline void forEachRow(const Op& theOp, const double* theIn, double* theOut, con
   {
     if (theCount >= kStreamRows && reinterpret_cast<std::uintptr_t>(theOut) % sizeof(double) == 0)
     {
-      // Rows one by one up to a 32-byte boundary of the output (at most three), then whole blocks of 96 bytes.
-      for (; reinterpret_cast<std::uintptr_t>(theOut + 3 * anI) % 32 != 0; ++anI)
+      // Rows one by one up to a boundary of the output at the lane type's width in bytes (at most kWidth - 1
+      // rows: 3 * 8 bytes and that width have 8 as their greatest common divisor), then whole blocks.
+      for (; reinterpret_cast<std::uintptr_t>(theOut + 3 * anI) % (L::kWidth * sizeof(double)) != 0; ++anI)
       {
         oneRow(theOp, theIn + 3 * anI, theOut + 3 * anI);
       }
@@ -303,6 +349,104 @@ inline void runRows(const RowWork theWork, const Affine& theAffine, const Rotati
         },
         theIn, theOut, theCount);
     break;
+  }
+}
+
+//! (ax, ay, az, aw) * (bx, by, bz, bw), as gp_Quaternion::Multiplied writes it: each component summed left to
+//! right.
+template <class L>
+inline void quaternionProduct(const L ax, const L ay, const L az, const L aw, const L bx, const L by, const L bz,
+                              const L bw, L& x, L& y, L& z, L& w)
+{
+  x = aw * bx + ax * bw + ay * bz - az * by;
+  y = aw * by + ay * bw + az * bx - ax * bz;
+  z = aw * bz + az * bw + ax * by - ay * bx;
+  w = aw * bw - ax * bx - ay * by - az * bz;
+}
+
+//! The entries of gp_Quaternion::GetMatrix, row by row, into theM.
+template <class L> inline void rotationMatrix(const L x, const L y, const L z, const L w, L theM[9])
+{
+  const L aS = L::splat(2.0) / (x * x + y * y + z * z + w * w);
+  const L x2 = x * aS;
+  const L y2 = y * aS;
+  const L z2 = z * aS;
+  const L xx = x * x2, xy = x * y2, xz = x * z2;
+  const L yy = y * y2, yz = y * z2, zz = z * z2;
+  const L wx = w * x2, wy = w * y2, wz = w * z2;
+  const L aOne = L::splat(1.0);
+  theM[0] = aOne - (yy + zz);
+  theM[1] = xy - wz;
+  theM[2] = xz + wy;
+  theM[3] = xy + wz;
+  theM[4] = aOne - (xx + zz);
+  theM[5] = yz - wx;
+  theM[6] = xz - wy;
+  theM[7] = yz + wx;
+  theM[8] = aOne - (xx + yy);
+}
+
+//! Runs one kind of work over theCount rows of four with lane type L: blocks of L's width, then one by one, each
+//! block read before it is written (the output rows are of four doubles, or of nine for QuadWork::Matrix).
+template <class L>
+inline void runQuads(const QuadWork theWork, const double theQ[4], const double* theIn, double* theOut,
+                     const std::size_t theCount)
+{
+  const double aQ[4] = {theQ[0], theQ[1], theQ[2], theQ[3]};
+  std::size_t anI = 0;
+  const auto aBlock = [&aQ, theWork](auto theLanes, const double* theRows, double* theResult)
+  {
+    using T = decltype(theLanes);
+    T x, y, z, w;
+    load4(theRows, x, y, z, w);
+    if (theWork == QuadWork::Matrix)
+    {
+      T aM[9];
+      rotationMatrix(x, y, z, w, aM);
+      if constexpr (T::kWidth == 1)
+      {
+        for (int k = 0; k < 9; ++k)
+        {
+          storeLanes(theResult + k, aM[k]);
+        }
+      }
+      else
+      {
+        double aLanes[9][T::kWidth];
+        for (int k = 0; k < 9; ++k)
+        {
+          storeLanes(aLanes[k], aM[k]);
+        }
+        for (std::size_t aRow = 0; aRow < T::kWidth; ++aRow)
+        {
+          for (int k = 0; k < 9; ++k)
+          {
+            theResult[9 * aRow + k] = aLanes[k][aRow];
+          }
+        }
+      }
+      return;
+    }
+    const T qx = T::splat(aQ[0]), qy = T::splat(aQ[1]), qz = T::splat(aQ[2]), qw = T::splat(aQ[3]);
+    T rx, ry, rz, rw;
+    if (theWork == QuadWork::Multiply)
+    {
+      quaternionProduct(x, y, z, w, qx, qy, qz, qw, rx, ry, rz, rw);
+    }
+    else
+    {
+      quaternionProduct(qx, qy, qz, qw, x, y, z, w, rx, ry, rz, rw);
+    }
+    store4(theResult, rx, ry, rz, rw);
+  };
+  const std::size_t anOutRow = theWork == QuadWork::Matrix ? 9 : 4;
+  for (; anI + L::kWidth <= theCount; anI += L::kWidth)
+  {
+    aBlock(L(), theIn + 4 * anI, theOut + anOutRow * anI);
+  }
+  for (; anI < theCount; ++anI)
+  {
+    aBlock(Lane1(), theIn + 4 * anI, theOut + anOutRow * anI);
   }
 }
 

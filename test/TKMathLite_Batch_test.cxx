@@ -27,8 +27,8 @@ using TKMathLite::BatchIsa;
 const double kInf = std::numeric_limits<double>::infinity();
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-//! Counts that leave every remainder of two and four lanes, and a long run.
-const std::size_t kCounts[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 13, 37};
+//! Counts that leave every remainder of two, four and eight lanes, and a long run.
+const std::size_t kCounts[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 13, 15, 16, 17, 23, 37};
 const std::size_t kLongest = 37;
 
 //! kLongest coordinate triples: ordinary values first, then the values that break arithmetic.
@@ -160,6 +160,8 @@ std::string isaName(const testing::TestParamInfo<BatchIsa>& theInfo)
     return "Sse2";
   case BatchIsa::Avx2:
     return "Avx2";
+  case BatchIsa::Avx512:
+    return "Avx512";
   }
   return "Unknown";
 }
@@ -403,6 +405,37 @@ TEST_P(TKMathLite_Batch, QuaternionProductsAndMatrices)
   }
 }
 
+// Every count, from an array that starts one element in, and with the output one element ahead of the input (read
+// backwards) or behind it.
+TEST_P(TKMathLite_Batch, QuaternionProductsAtEveryCount)
+{
+  const std::vector<gp_Quaternion> aQuats = sampleQuaternions();
+  const gp_Quaternion aQ(-0.3, 0.2, 0.9, 0.1);
+  for (const std::size_t aCount : kCounts)
+  {
+    std::vector<gp_Quaternion> anIn(aCount + 2), anOut(aCount + 2), aMatrixIn(aCount + 1);
+    std::copy(aQuats.begin(), aQuats.begin() + static_cast<std::ptrdiff_t>(aCount), anIn.begin() + 1);
+    std::vector<gp_Mat> aMatrices(aCount + 1);
+    TKMathLite::PreMultiply(aQ, anIn.data() + 1, anOut.data() + 1, aCount);
+    TKMathLite::GetMatrix(anIn.data() + 1, aMatrices.data() + 1, aCount);
+    std::vector<gp_Quaternion> anAhead = anIn, aBehind = anIn;
+    TKMathLite::Multiply(aQ, anAhead.data() + 1, anAhead.data() + 2, aCount);
+    TKMathLite::Multiply(aQ, aBehind.data() + 1, aBehind.data(), aCount);
+    for (std::size_t anI = 0; anI < aCount; ++anI)
+    {
+      ASSERT_TRUE(sameQuaternions(aQ * aQuats[anI], anOut[anI + 1], anI)) << "count " << aCount;
+      ASSERT_TRUE(sameQuaternions(aQuats[anI] * aQ, anAhead[anI + 2], anI)) << "ahead, count " << aCount;
+      ASSERT_TRUE(sameQuaternions(aQuats[anI] * aQ, aBehind[anI], anI)) << "behind, count " << aCount;
+      const gp_Mat anExpected = aQuats[anI].GetMatrix();
+      for (int aRow = 1; aRow <= 3; ++aRow)
+      {
+        ASSERT_TRUE(sameCoords(anExpected.Row(aRow), aMatrices[anI + 1].Row(aRow), anI))
+            << "row " << aRow << ", count " << aCount;
+      }
+    }
+  }
+}
+
 TEST_P(TKMathLite_Batch, TrsfProducts)
 {
   const std::vector<gp_Trsf> aTrsfs = sampleTrsfs();
@@ -434,7 +467,7 @@ TEST_P(TKMathLite_Batch, TrsfProducts)
 }
 
 // Arrays long enough (400 003 rows, 9.6 MB) for the kernels' streaming stores, with the output at every offset
-// of a double from a 32-byte boundary, in place, and overlapping behind the input: still every element's scalar
+// of a double from a 64-byte boundary, in place, and overlapping behind the input: still every element's scalar
 // bits.
 TEST_P(TKMathLite_Batch, LongArrays)
 {
@@ -451,8 +484,8 @@ TEST_P(TKMathLite_Batch, LongArrays)
   const gp_Trsf aT = sampleTrsfs()[9]; // compound, with a scale factor
   const gp_Quaternion aQ = sampleQuaternions()[1];
   const auto aRows = [](const double* theData) { return reinterpret_cast<const double(*)[3]>(theData); };
-  std::vector<double> aBuffer(3 * aCount + 4);
-  for (std::size_t anOffset = 0; anOffset < 4; ++anOffset)
+  std::vector<double> aBuffer(3 * aCount + 8);
+  for (std::size_t anOffset = 0; anOffset < 8; ++anOffset)
   {
     double* const anOut = aBuffer.data() + anOffset;
     TKMathLite::TransformPoints(aT, aRows(anIn.data()), reinterpret_cast<double(*)[3]>(anOut), aCount);
@@ -509,7 +542,7 @@ TEST_P(TKMathLite_Batch, EmptyAndNullArrays)
   EXPECT_EQ(1.0, aPoint.X());
 }
 
-INSTANTIATE_TEST_SUITE_P(Isa, TKMathLite_Batch, testing::Values(BatchIsa::Scalar, BatchIsa::Sse2, BatchIsa::Avx2),
-                         isaName);
+INSTANTIATE_TEST_SUITE_P(Isa, TKMathLite_Batch,
+                         testing::Values(BatchIsa::Scalar, BatchIsa::Sse2, BatchIsa::Avx2, BatchIsa::Avx512), isaName);
 
 } // namespace

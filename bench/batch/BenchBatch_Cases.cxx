@@ -190,7 +190,8 @@ int registerCases()
       TKMathLite::BatchIsa isa;
     } anIsas[] = {{"batch_scalar", TKMathLite::BatchIsa::Scalar},
                   {"batch_sse2", TKMathLite::BatchIsa::Sse2},
-                  {"batch_avx2", TKMathLite::BatchIsa::Avx2}};
+                  {"batch_avx2", TKMathLite::BatchIsa::Avx2},
+                  {"batch_avx512", TKMathLite::BatchIsa::Avx512}};
     for (const auto& anIsa : anIsas)
     {
       benchmark::RegisterBenchmark(("trsf_points/" + std::string(anIsa.name) + aSuffix).c_str(), pointsBatch, aCount,

@@ -23,6 +23,7 @@ IMPLEMENTATIONS = [("occt_loop", "OCCT 7.6.3, member in a loop"),
                    ("batch_scalar", "TKMathLite batch, scalar"),
                    ("batch_sse2", "TKMathLite batch, SSE2"),
                    ("batch_avx2", "TKMathLite batch, AVX2"),
+                   ("batch_avx512", "TKMathLite batch, AVX-512F"),
                    ("eigen_loop", "Eigen 3.4, operator* per point"),
                    ("eigen_matrix3x", "Eigen 3.4, one Matrix3Xd expression"),
                    ("copy", "memcpy of the same bytes")]
@@ -71,7 +72,7 @@ def table(theResults, theOperation, theTitle):
 
 
 def bestBatch(theResults, theOperation, theLength):
-    for aKey in ("batch_avx2", "batch_sse2", "batch_scalar"):
+    for aKey in ("batch_avx512", "batch_avx2", "batch_sse2", "batch_scalar"):
         aRun = theResults.get("%s/%s/%d" % (theOperation, aKey, theLength))
         if aRun:
             return aKey, aRun
@@ -111,7 +112,7 @@ def main():
     anArgs = aParser.parse_args()
     aResults, aContext = load(anArgs.results)
     aMissing = ["%s/%s/%d" % (o, i, n) for o, _ in OPERATIONS for i, _ in IMPLEMENTATIONS for n in LENGTHS
-                if "%s/%s/%d" % (o, i, n) not in aResults and not i.startswith("batch_avx2")
+                if "%s/%s/%d" % (o, i, n) not in aResults and i not in ("batch_avx2", "batch_avx512")
                 and not i.startswith("eigen")]
     aLines = []
     for anOperation, aTitle in OPERATIONS:
