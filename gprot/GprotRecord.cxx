@@ -29,6 +29,15 @@ bool hasTwoExponentSigns(const char* theBegin, const char* theEnd)
   return false;
 }
 
+//! Whether the text after a "0x" prefix can begin a hexadecimal significand (a digit or the point): from_chars
+//! also reads "inf" and "nan" there, so "0xinf" would be infinity, where strtod reads the "0" alone.
+bool beginsHexSignificand(const char* theBegin)
+{
+  const char aChar = *theBegin;
+  return (aChar >= '0' && aChar <= '9') || (aChar >= 'a' && aChar <= 'f') || (aChar >= 'A' && aChar <= 'F') ||
+         aChar == '.';
+}
+
 } // namespace
 
 bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std::string& theError)
@@ -47,7 +56,7 @@ bool parseNumber(const char* theBegin, const char* theEnd, double& theValue, std
     aCursor += 2;
   }
   if (aCursor == theEnd || *aCursor == '+' || *aCursor == '-' ||
-      (aFormat == std::chars_format::hex && hasTwoExponentSigns(aCursor, theEnd)))
+      (aFormat == std::chars_format::hex && (!beginsHexSignificand(aCursor) || hasTwoExponentSigns(aCursor, theEnd))))
   {
     theError = quoteField(theBegin, theEnd) + " is not a number";
     return false;

@@ -28,6 +28,9 @@ CASES = [
     # found by fuzz/gprot (regressions/out-of-range-then-not-a-number): was "out of the range of a double"
     ("out of range, then more characters", ["--from", "quat"], "0 0 0 1\n1e400x 0 0 1\n0x6p6666x 0 0 1\n", 1,
      ["line 2", "field 1 (x)", '"1e400x" is not a number'], 1),
+    # found by fuzz/gprot (regressions/hex-prefix-then-inf): from_chars read the "inf" after "0x" as infinity
+    ("infinity after a hexadecimal prefix", ["--from", "quat"], "0 0 0 1\n0xinf 0 0 1\n0xnan 0 0 1\n", 1,
+     ["line 2", "field 1 (x)", '"0xinf" is not a number'], 1),
     ("not orthonormal", ["--from", "matrix"], "1 0 0 0 1 0 0 0 1\n1 0 0 0 2 0 0 0 1\n", 1,
      ["line 2", "fields 1-9", "not a rotation matrix", "|M^T M - I| is 3", "tolerance 2e-06"], 1),
     ("six-decimal matrix accepted by default, refused by --tol 1e-7",
