@@ -4,6 +4,7 @@
 
 #include "Standard_TypeDef.hxx"
 #include "gp_XYZ.hxx"
+#include "TKMathLite_Forwarding.hxx"
 
 TKMATHLITE_NS_BEGIN
 
@@ -12,7 +13,7 @@ namespace TKMathLite_Reflect
 
 //! Replaces theXYZ by its reflection through the line along (theA, theB, theC), taken as unit (not
 //! checked): v' = 2 (n . v) n - v written as the symmetric matrix 2 n n^T - I, each product rounded
-//! alone and each row summed left to right, from the old coordinates.
+//! alone and each row summed left to right, from the old coordinates; x and y written as a pair.
 inline void ThroughLine(gp_XYZ& theXYZ, const Standard_Real theA, const Standard_Real theB, const Standard_Real theC)
 {
   const Standard_Real anAB = 2.0 * theA * theB;
@@ -24,9 +25,9 @@ inline void ThroughLine(gp_XYZ& theXYZ, const Standard_Real theA, const Standard
   const Standard_Real aX = theXYZ.X();
   const Standard_Real aY = theXYZ.Y();
   const Standard_Real aZ = theXYZ.Z();
-  theXYZ.SetX(aDiagA * aX + anAB * aY + anAC * aZ);
-  theXYZ.SetY(anAB * aX + aDiagB * aY + aBC * aZ);
-  theXYZ.SetZ(anAC * aX + aBC * aY + aDiagC * aZ);
+  Standard_Real* aTarget = theXYZ.ChangeData();
+  TKMathLite_Forwarding::StorePair(aTarget, aDiagA * aX + anAB * aY + anAC * aZ, anAB * aX + aDiagB * aY + aBC * aZ);
+  aTarget[2] = anAC * aX + aBC * aY + aDiagC * aZ;
 }
 
 } // namespace TKMathLite_Reflect

@@ -7,6 +7,7 @@
 #include "gp_Trsf.hxx"
 #include "gp_Vec.hxx"
 #include "gp_XYZ.hxx"
+#include "TKMathLite_Forwarding.hxx"
 #include "TKMathLite_Json.hxx"
 #include "TKMathLite_Reflect.hxx"
 
@@ -44,21 +45,26 @@ Standard_Real angleFromSine(const Standard_Real theCos, const Standard_Real theS
 // Kept out of line: gp_Vec::Angle builds its two directions for this call, and with them in memory
 // the compiler divides two coordinates at once (as in the reference, whose member is a library call);
 // inlined, all six divisions of the two normalizations run one by one, and the divider is the
-// bottleneck of that member (measured: 10% slower).
+// bottleneck of that member (measured: 10% slower). The coordinates are read one by one: a caller
+// writes a direction as a pair and a single coordinate, which a load of the last two cannot take.
 Standard_NOINLINE Standard_Real gp_Dir::Angle(const gp_Dir& theOther) const
 {
-  const Standard_Real aCos = myXYZ.Dot(theOther.myXYZ);
+  const gp_XYZ aMine = TKMathLite_Forwarding::LoadXYZ(myXYZ);
+  const gp_XYZ anOther = TKMathLite_Forwarding::LoadXYZ(theOther.myXYZ);
+  const Standard_Real aCos = aMine.Dot(anOther);
   if (isAcosAccurate(aCos))
   {
     return acos(aCos);
   }
-  return angleFromSine(aCos, myXYZ.Crossed(theOther.myXYZ).Modulus());
+  return angleFromSine(aCos, aMine.Crossed(anOther).Modulus());
 }
 
 Standard_Real gp_Dir::AngleWithRef(const gp_Dir& theOther, const gp_Dir& theVRef) const
 {
-  const gp_XYZ aCross = myXYZ.Crossed(theOther.myXYZ);
-  const Standard_Real aCos = myXYZ.Dot(theOther.myXYZ);
+  const gp_XYZ aMine = TKMathLite_Forwarding::LoadXYZ(myXYZ);
+  const gp_XYZ anOther = TKMathLite_Forwarding::LoadXYZ(theOther.myXYZ);
+  const gp_XYZ aCross = aMine.Crossed(anOther);
+  const Standard_Real aCos = aMine.Dot(anOther);
   const Standard_Real anAngle = isAcosAccurate(aCos) ? acos(aCos) : angleFromSine(aCos, aCross.Modulus());
   // The sign says on which side of the reference the rotation from this to theOther goes.
   if (aCross.Dot(theVRef.myXYZ) >= 0.0)

@@ -3,18 +3,13 @@
 #include "gp_Quaternion.hxx"
 #include "TKMathLite_Checked.hxx"
 #include "TKMathLite_SinCos.hxx"
+#include "TKMathLite_Forwarding.hxx"
 
 #include <float.h>
 #include <math.h>
 
-// GCC's SLP vectoriser reads the four components of Normalize() as two 16-byte loads; a caller that has
-// just written them one by one (a copy, Scaled()) then waits for its stores to retire before they can be
-// forwarded. Scalar loads are forwarded at once. The arithmetic is the same either way.
-#if defined(__GNUC__) && !defined(__clang__)
-#define TKMATHLITE_SCALAR_LOADS __attribute__((optimize("no-tree-slp-vectorize")))
-#else
-#define TKMATHLITE_SCALAR_LOADS
-#endif
+// Normalize(), SetMatrix(), GetMatrix() and GetVectorAndAngle() read the components one by one and write them in
+// pairs (TKMathLite_Forwarding.hxx): their callers write and then read them, in the same loop.
 
 TKMATHLITE_NS_BEGIN
 
@@ -265,11 +260,14 @@ void gp_Quaternion::SetVectorAndAngle(const gp_Vec& theAxis, const Standard_Real
 
 void gp_Quaternion::GetVectorAndAngle(gp_Vec& theAxis, Standard_Real& theAngle) const
 {
-  const Standard_Real aVecLen = TKMathLite_Checked::Sqrt(myX * myX + myY * myY + myZ * myZ);
+  const Standard_Real aX = TKMathLite_Forwarding::Load(myX);
+  const Standard_Real aY = TKMathLite_Forwarding::Load(myY);
+  const Standard_Real aZ = TKMathLite_Forwarding::Load(myZ);
+  const Standard_Real aVecLen = TKMathLite_Checked::Sqrt(aX * aX + aY * aY + aZ * aZ);
   if (aVecLen > gp::Resolution())
   {
     const Standard_Real anInvLen = 1.0 / aVecLen;
-    theAxis.SetCoord(myX * anInvLen, myY * anInvLen, myZ * anInvLen);
+    theAxis.SetCoord(aX * anInvLen, aY * anInvLen, aZ * anInvLen);
     theAngle = angleFromHalves(aVecLen, myW);
   }
   else
@@ -294,35 +292,53 @@ void gp_Quaternion::SetMatrix(const gp_Mat& theMat)
   // Each branch first gets four times the square of the largest component, then the others from
   // it, so the division is by the best conditioned value.
   const Standard_Real aTrace = aM11 + aM22 + aM33;
-  Standard_Real aFactor = 0.0;
+  Standard_Real aX, aY, aZ, aW, aPivot;
   if (aTrace > 0.0)
   {
-    Set(aM32 - aM23, aM13 - aM31, aM21 - aM12, aTrace + 1.0);
-    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myW);
+    aX = aM32 - aM23;
+    aY = aM13 - aM31;
+    aZ = aM21 - aM12;
+    aW = aPivot = aTrace + 1.0;
   }
   else if (aM11 > aM22 && aM11 > aM33)
   {
-    Set(1.0 + aM11 - aM22 - aM33, aM12 + aM21, aM13 + aM31, aM32 - aM23);
-    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myX);
+    aX = aPivot = 1.0 + aM11 - aM22 - aM33;
+    aY = aM12 + aM21;
+    aZ = aM13 + aM31;
+    aW = aM32 - aM23;
   }
   else if (aM22 > aM33)
   {
-    Set(aM12 + aM21, 1.0 + aM22 - aM11 - aM33, aM23 + aM32, aM13 - aM31);
-    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myY);
+    aX = aM12 + aM21;
+    aY = aPivot = 1.0 + aM22 - aM11 - aM33;
+    aZ = aM23 + aM32;
+    aW = aM13 - aM31;
   }
   else
   {
-    Set(aM13 + aM31, aM23 + aM32, 1.0 + aM33 - aM11 - aM22, aM21 - aM12);
-    aFactor = 0.5 / TKMathLite_Checked::Sqrt(myZ);
+    aX = aM13 + aM31;
+    aY = aM23 + aM32;
+    aZ = aPivot = 1.0 + aM33 - aM11 - aM22;
+    aW = aM21 - aM12;
   }
-  Scale(aFactor);
+  if (aPivot < 0.0)
+  {
+    // The square root throws; the object holds the unscaled components then.
+    Set(aX, aY, aZ, aW);
+  }
+  const Standard_Real aFactor = 0.5 / TKMathLite_Checked::Sqrt(aPivot);
+  TKMathLite_Forwarding::StorePair(&myX, aX * aFactor, aY * aFactor);
+  TKMathLite_Forwarding::StorePair(&myZ, aZ * aFactor, aW * aFactor);
 }
 
 gp_Mat gp_Quaternion::GetMatrix() const
 {
   Standard_Real aM[3][3];
-  rotationEntries(myX, myY, myZ, myW, aM);
-  return gp_Mat(aM[0][0], aM[0][1], aM[0][2], aM[1][0], aM[1][1], aM[1][2], aM[2][0], aM[2][1], aM[2][2]);
+  rotationEntries(TKMathLite_Forwarding::Load(myX), TKMathLite_Forwarding::Load(myY), TKMathLite_Forwarding::Load(myZ),
+                  TKMathLite_Forwarding::Load(myW), aM);
+  gp_Mat aResult;
+  TKMathLite_Forwarding::StoreMatrix(aResult, aM);
+  return aResult;
 }
 
 void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standard_Real theAlpha,
@@ -465,7 +481,8 @@ TKMATHLITE_SCALAR_LOADS void gp_Quaternion::Normalize()
   Standard_Real aZ = myZ;
   Standard_Real aW = myW;
   normalizeComponents(aX, aY, aZ, aW);
-  Set(aX, aY, aZ, aW);
+  TKMathLite_Forwarding::StorePair(&myX, aX, aY);
+  TKMathLite_Forwarding::StorePair(&myZ, aZ, aW);
 }
 
 Standard_Real gp_Quaternion::GetRotationAngle() const

@@ -283,8 +283,11 @@ void gp_Trsf::SetDisplacement(const gp_Ax3& theFromSystem1, const gp_Ax3& theToS
 
 void gp_Trsf::SetTranslationPart(const gp_Vec& theV)
 {
-  myLoc = theV.XYZ();
-  const bool isNull = myLoc.SquareModulus() < gp::Resolution();
+  // Tested on the copy held in registers: read back from the object, the coordinates would wait for
+  // their own stores (TKMathLite_Forwarding.hxx).
+  const gp_XYZ aLoc = theV.XYZ();
+  myLoc = aLoc;
+  const bool isNull = aLoc.SquareModulus() < gp::Resolution();
 
   switch (myForm)
   {
@@ -375,7 +378,7 @@ void gp_Trsf::SetValues(const Standard_Real a11, const Standard_Real a12, const 
                         const Standard_Real a23, const Standard_Real a24, const Standard_Real a31,
                         const Standard_Real a32, const Standard_Real a33, const Standard_Real a34)
 {
-  gp_Mat aLinear(gp_XYZ(a11, a21, a31), gp_XYZ(a12, a22, a32), gp_XYZ(a13, a23, a33));
+  gp_Mat aLinear(a11, a12, a13, a21, a22, a23, a31, a32, a33);
   const Standard_Real aDet = aLinear.Determinant();
   if (std::fabs(aDet) < gp::Resolution())
   {

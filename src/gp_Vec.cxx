@@ -60,7 +60,7 @@ gp_Vec gp_Vec::Mirrored(const gp_Ax1& theA1) const
   return aResult;
 }
 
-void gp_Vec::Mirror(const gp_Ax2& theA2)
+TKMATHLITE_SCALAR_LOADS void gp_Vec::Mirror(const gp_Ax2& theA2)
 {
   const gp_XYZ aNormal = theA2.Direction().XYZ();
   const gp_XYZ anOut = aNormal.Crossed(myXYZ);
