@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 project(TKMathLite VERSION 0.1.0 DESCRIPTION "OCCT 7.6.3 gp rotation math, bit for bit, without OCCT" LANGUAGES CXX)
 
 # ---- Options (cmake -D<NAME>=<value>); everything else follows from them ----------------------------------------
@@ -86,8 +86,15 @@ endif()
 # The library's own view of the headers (TKMATHLITE_CHECKED_INLINE in Standard_Macro.hxx), for every build of
 # its sources, the fuzz target's (other compiler and options) included.
 set(TKMATHLITE_LIBRARY_DEFINITIONS TKMATHLITE_BUILDING_LIBRARY)
+# Sources compiled without SLP vectorisation: their members chain products through the object's own entries,
+# and the vectoriser's 16-byte loads of entries just written one by one wait for those stores to retire
+# (src/TKMathLite_Forwarding.hxx). Same values either way; measured faster with GCC 12 and clang 14.
+set(TKMATHLITE_SCALAR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/gp_Trsf.cxx)
+set(TKMATHLITE_NO_SLP_FLAGS $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize> $<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize>)
 function(tkmathlite_library_build_settings theTarget)
   target_compile_options(${theTarget} PRIVATE ${TKMATHLITE_FP_FLAGS} ${TKMATHLITE_SPEED_FLAGS})
+  set_property(SOURCE ${TKMATHLITE_SCALAR_SOURCES} TARGET_DIRECTORY ${theTarget} APPEND PROPERTY COMPILE_OPTIONS
+               ${TKMATHLITE_NO_SLP_FLAGS})
   target_compile_definitions(${theTarget} PRIVATE ${TKMATHLITE_LIBRARY_DEFINITIONS})
   if(TKMATHLITE_LTO_SUPPORTED)
     # Fat objects with GCC: a user link without -flto still finds ordinary machine code in the archive (clang's

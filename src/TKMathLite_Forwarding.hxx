@@ -54,7 +54,8 @@ inline void StorePair(Standard_Real* theTarget, const Standard_Real theFirst, co
 #endif
 }
 
-//! Writes the nine entries into theMat, row by row, as four pairs and the last entry alone.
+//! Writes the nine entries into theMat, row by row, as four pairs and the last entry alone (gp_Mat keeps
+//! its entries as one row-major block of nine doubles, so a pair may span two rows).
 inline void StoreMatrix(gp_Mat& theMat, const Standard_Real (&theEntries)[3][3])
 {
   Standard_Real* aTarget = &theMat.ChangeValue(1, 1);

@@ -341,8 +341,9 @@ gp_Mat gp_Quaternion::GetMatrix() const
   return aResult;
 }
 
-void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder, const Standard_Real theAlpha,
-                                   const Standard_Real theBeta, const Standard_Real theGamma)
+TKMATHLITE_SCALAR_LOADS void gp_Quaternion::SetEulerAngles(const gp_EulerSequence theOrder,
+                                                           const Standard_Real theAlpha, const Standard_Real theBeta,
+                                                           const Standard_Real theGamma)
 {
   const EulerScheme aScheme = schemeOf(theOrder);
 

@@ -9,6 +9,7 @@
 #include "gp_Trsf2d.hxx"
 #include "gp_Vec.hxx"
 #include "Standard_ConstructionError.hxx"
+#include "TKMathLite_Forwarding.hxx"
 #include "TKMathLite_Json.hxx"
 #include "TKMathLite_SimilarityProducts.hxx"
 
@@ -49,26 +50,36 @@ void orthonormalise(gp_XYZ& theA, gp_XYZ& theB, gp_XYZ& theC)
   theC.Subtract(aAlongA.Added(aAlongB));
   theC.Normalize();
 }
+//! The translation part written with its last two coordinates as one 16-byte store: in a gp_Trsf they share
+//! a 16-byte slot of the object (the first shares one with the last matrix entry), which a copy of the
+//! object reads at once (TKMathLite_Forwarding.hxx).
+void storeTranslation(gp_XYZ& theLoc, const Standard_Real theX, const Standard_Real theY, const Standard_Real theZ)
+{
+  Standard_Real* aTarget = theLoc.ChangeData();
+  aTarget[0] = theX;
+  TKMathLite_Forwarding::StorePair(aTarget + 1, theY, theZ);
+}
+
 } // namespace
 
 gp_Trsf::gp_Trsf(const gp_Trsf2d& theT)
     : myScale(theT.ScaleFactor()), myForm(theT.Form()),
       myLoc(theT.TranslationPart().X(), theT.TranslationPart().Y(), 0.0)
 {
-  // The null matrix with the plane block and 1 for Z.
+  // The null matrix with the plane block and 1 for Z. For the plane reflection (s = -1) M is the half turn
+  // -M in space, with Z flipped too: every entry times -1 as gp_Mat::Multiply does it, so the zeros become
+  // -0; the other forms take every entry times +1, which leaves each one as it is.
   const gp_Mat2d& aPlane = theT.HVectorialPart();
-  Standard_Real(*aM)[3] = myMatrix.myMat;
-  aM[0][0] = aPlane.Value(1, 1);
-  aM[0][1] = aPlane.Value(1, 2);
-  aM[1][0] = aPlane.Value(2, 1);
-  aM[1][1] = aPlane.Value(2, 2);
-  aM[2][2] = 1.0;
-  if (myForm == gp_Ax1Mirror)
+  const bool isMirror = myForm == gp_Ax1Mirror;
+  const Standard_Real aSign = isMirror ? -1.0 : 1.0;
+  if (isMirror)
   {
-    // The plane reflection s = -1, M is the half turn -M in space, with Z flipped too.
     myScale = 1.0;
-    myMatrix.Multiply(-1.0);
   }
+  const Standard_Real aM[3][3] = {{aPlane.Value(1, 1) * aSign, aPlane.Value(1, 2) * aSign, 0.0 * aSign},
+                                  {aPlane.Value(2, 1) * aSign, aPlane.Value(2, 2) * aSign, 0.0 * aSign},
+                                  {0.0 * aSign, 0.0 * aSign, 1.0 * aSign}};
+  TKMathLite_Forwarding::StoreMatrix(myMatrix, aM);
 }
 
 void gp_Trsf::SetMirror(const gp_Ax1& theA1)
@@ -95,18 +106,10 @@ void gp_Trsf::SetMirror(const gp_Ax1& theA1)
   // The translation (I - 2 d d^T) p + p; the matrix stored is the negated one.
   myForm = gp_Ax1Mirror;
   myScale = 1.0;
-  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx, aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
-                 aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
-  Standard_Real(*aM)[3] = myMatrix.myMat;
-  aM[0][0] = -aM00;
-  aM[0][1] = -aM01;
-  aM[0][2] = -aM02;
-  aM[1][0] = -aM01;
-  aM[1][1] = -aM11;
-  aM[1][2] = -aM12;
-  aM[2][0] = -aM02;
-  aM[2][1] = -aM12;
-  aM[2][2] = -aM22;
+  storeTranslation(myLoc, aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx, aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
+                   aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
+  const Standard_Real aM[3][3] = {{-aM00, -aM01, -aM02}, {-aM01, -aM11, -aM12}, {-aM02, -aM12, -aM22}};
+  TKMathLite_Forwarding::StoreMatrix(myMatrix, aM);
 }
 
 void gp_Trsf::SetMirror(const gp_Ax2& theA2)
@@ -131,18 +134,10 @@ void gp_Trsf::SetMirror(const gp_Ax2& theA2)
 
   myForm = gp_Ax2Mirror;
   myScale = -1.0;
-  myLoc.SetCoord(aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx, aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
-                 aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
-  Standard_Real(*aM)[3] = myMatrix.myMat;
-  aM[0][0] = aM00;
-  aM[0][1] = aM01;
-  aM[0][2] = aM02;
-  aM[1][0] = aM01;
-  aM[1][1] = aM11;
-  aM[1][2] = aM12;
-  aM[2][0] = aM02;
-  aM[2][1] = aM12;
-  aM[2][2] = aM22;
+  storeTranslation(myLoc, aM00 * aPx + aM01 * aPy + aM02 * aPz + aPx, aM01 * aPx + aM11 * aPy + aM12 * aPz + aPy,
+                   aM02 * aPx + aM12 * aPy + aM22 * aPz + aPz);
+  const Standard_Real aM[3][3] = {{aM00, aM01, aM02}, {aM01, aM11, aM12}, {aM02, aM12, aM22}};
+  TKMathLite_Forwarding::StoreMatrix(myMatrix, aM);
 }
 
 void gp_Trsf::SetRotation(const gp_Ax1& theA1, const Standard_Real theAng)
@@ -210,12 +205,19 @@ void gp_Trsf::SetRotationPart(const gp_Quaternion& theR)
 
 void gp_Trsf::SetScale(const gp_Pnt& theP, const Standard_Real theS)
 {
+  const gp_XYZ aCentre = theP.XYZ();
   myForm = gp_Scale;
   myScale = theS;
-  myLoc = theP.XYZ();
-  checkScaleNotNull(myScale, "gp_Trsf::SetScale: null scale factor");
-  myMatrix.SetIdentity();
-  myLoc.Multiply(1.0 - theS);
+  if (std::fabs(theS) <= gp::Resolution())
+  {
+    // Thrown with the centre as the translation, the matrix as it was.
+    myLoc = aCentre;
+    checkScaleNotNull(theS, "gp_Trsf::SetScale: null scale factor");
+  }
+  static const Standard_Real THE_IDENTITY[3][3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+  TKMathLite_Forwarding::StoreMatrix(myMatrix, THE_IDENTITY);
+  const Standard_Real aFactor = 1.0 - theS;
+  storeTranslation(myLoc, aCentre.X() * aFactor, aCentre.Y() * aFactor, aCentre.Z() * aFactor);
 }
 
 void gp_Trsf::SetTransformation(const gp_Ax3& theFromSystem1, const gp_Ax3& theToSystem2)
