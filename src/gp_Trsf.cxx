@@ -60,26 +60,29 @@ void storeTranslation(gp_XYZ& theLoc, const Standard_Real theX, const Standard_R
   TKMathLite_Forwarding::StorePair(aTarget + 1, theY, theZ);
 }
 
+//! The matrix of a plane transformation in space: the null matrix with the plane block and 1 for Z. For the
+//! plane reflection (its scale -1 becomes 1) the half turn -M in space, Z flipped too: every entry times -1, as
+//! gp_Mat::Multiply does it, so the zeros become -0. Made in place of the member it initialises.
+gp_Mat spatialMatrixOf(const gp_Trsf2d& theT)
+{
+  const gp_Mat2d& aPlane = theT.HVectorialPart();
+  const Standard_Real aA11 = aPlane.Value(1, 1);
+  const Standard_Real aA12 = aPlane.Value(1, 2);
+  const Standard_Real aA21 = aPlane.Value(2, 1);
+  const Standard_Real aA22 = aPlane.Value(2, 2);
+  if (theT.Form() == gp_Ax1Mirror)
+  {
+    return gp_Mat(aA11 * -1.0, aA12 * -1.0, -0.0, aA21 * -1.0, aA22 * -1.0, -0.0, -0.0, -0.0, -1.0);
+  }
+  return gp_Mat(aA11, aA12, 0.0, aA21, aA22, 0.0, 0.0, 0.0, 1.0);
+}
+
 } // namespace
 
 gp_Trsf::gp_Trsf(const gp_Trsf2d& theT)
-    : myScale(theT.ScaleFactor()), myForm(theT.Form()),
-      myLoc(theT.TranslationPart().X(), theT.TranslationPart().Y(), 0.0)
+    : myScale(theT.Form() == gp_Ax1Mirror ? 1.0 : theT.ScaleFactor()), myForm(theT.Form()),
+      myMatrix(spatialMatrixOf(theT)), myLoc(theT.TranslationPart().X(), theT.TranslationPart().Y(), 0.0)
 {
-  // The null matrix with the plane block and 1 for Z. For the plane reflection (s = -1) M is the half turn
-  // -M in space, with Z flipped too: every entry times -1 as gp_Mat::Multiply does it, so the zeros become
-  // -0; the other forms take every entry times +1, which leaves each one as it is.
-  const gp_Mat2d& aPlane = theT.HVectorialPart();
-  const bool isMirror = myForm == gp_Ax1Mirror;
-  const Standard_Real aSign = isMirror ? -1.0 : 1.0;
-  if (isMirror)
-  {
-    myScale = 1.0;
-  }
-  const Standard_Real aM[3][3] = {{aPlane.Value(1, 1) * aSign, aPlane.Value(1, 2) * aSign, 0.0 * aSign},
-                                  {aPlane.Value(2, 1) * aSign, aPlane.Value(2, 2) * aSign, 0.0 * aSign},
-                                  {0.0 * aSign, 0.0 * aSign, 1.0 * aSign}};
-  TKMathLite_Forwarding::StoreMatrix(myMatrix, aM);
 }
 
 void gp_Trsf::SetMirror(const gp_Ax1& theA1)
